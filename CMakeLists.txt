@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.22)
+project(isd_reflections LANGUAGES C CXX)
+
+# Antialiased mirror reflections by isotropic decomposition (Soler, Bagher, Nowrouzezahrai 2015).
+# Layout: src/core (shared types) -> src/sh (Vulkan-free math core) and src/io (image files)
+# -> src/gpu (thin Vulkan layer) -> src/scene, src/render (passes) -> src/app (the `isd` CLI).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ISD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ISD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# The shared assets folder lives beside the checkout; tests skip when it is absent.
+get_filename_component(ISD_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" ABSOLUTE)
+
+find_package(OpenEXR REQUIRED)
+find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+if(ISD_WITH_VULKAN)
+  find_package(Vulkan REQUIRED)
+  find_package(glslang REQUIRED)
+  find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+endif()
+
+# ISD_WITH_VULKAN=OFF builds the math core, the file readers and the `isd sh`/`isd stress`
+# commands with no Vulkan at all (the math core must stand alone).
+option(ISD_WITH_VULKAN "Build the Vulkan renderer" ON)
+
+# During bring-up some parts may not exist yet; a missing part is reported, not fatal.
+macro(isd_add_part dir)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  else()
+    message(STATUS "isd: part ${dir} not present yet")
+  endif()
+endmacro()
+
+enable_testing()
+isd_add_part(src/core)
+isd_add_part(src/sh)
+isd_add_part(src/io)
+isd_add_part(src/content)
+isd_add_part(src/sh_cli)
+if(ISD_WITH_VULKAN)
+  isd_add_part(shaders)
+  isd_add_part(src/gpu)
+  isd_add_part(src/scene)
+  isd_add_part(src/render)
+endif()
+isd_add_part(src/app)
+isd_add_part(tests)

@@ -1,0 +1,17 @@
+// The `isd` subcommands. Each takes the words after its name and returns the exit status; errors
+// are thrown as isd::Error and turned into a message and exit code by main().
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace isd::app {
+
+using Words = std::vector<std::string>;
+
+int runRender(const Words& words);   // cmd_render.cpp (needs Vulkan)
+int runSh(const Words& words);       // src/sh_cli: `isd sh project|reconstruct`
+int runStress(const Words& words);   // src/sh_cli: `isd stress`
+int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the default scene and envmap
+
+}  // namespace isd::app

@@ -1,0 +1,53 @@
+// `isd`: one executable, one subcommand per job. main() only dispatches and maps errors to exit codes.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: isd <command> [options]\n"
+    "commands:\n"
+    "  render        render a glTF scene with environment-mapped mirror reflections\n"
+    "  sh            spherical-harmonic tools: `isd sh project`, `isd sh reconstruct`\n"
+    "  stress        numerical-stability report of the ISD math core\n"
+    "  make-assets   write the built-in default scene (.glb) and envmap (.exr)\n"
+    "run `isd <command> --help` for the options of one command\n";
+
+struct Command {
+  const char* name;
+  int (*run)(const isd::app::Words&);
+};
+
+constexpr Command kCommands[] = {
+    {"render", isd::app::runRender},
+    {"sh", isd::app::runSh},
+    {"stress", isd::app::runStress},
+    {"make-assets", isd::app::runMakeAssets},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? static_cast<int>(isd::ExitCode::kUsage) : 0;
+  }
+  const std::string name = argv[1];
+  isd::app::Words words(argv + 2, argv + argc);
+  try {
+    for (const Command& command : kCommands)
+      if (name == command.name) return command.run(words);
+    std::fprintf(stderr, "isd: unknown command '%s'\n%s", name.c_str(), kUsage);
+    return static_cast<int>(isd::ExitCode::kUsage);
+  } catch (const isd::Error& error) {
+    std::fprintf(stderr, "isd %s: error: %s\n", name.c_str(), error.what());
+    return static_cast<int>(error.code());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "isd %s: internal error: %s\n", name.c_str(), error.what());
+    return static_cast<int>(isd::ExitCode::kInternal);
+  }
+}

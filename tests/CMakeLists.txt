@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# Every test binary gets the shared assets path; a test that needs a missing asset skips with a
+# message (GTEST_SKIP), never passes silently.
+function(isd_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    ISD_SHARED_ASSETS_DIR="${ISD_SHARED_ASSETS}"
+    ISD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ISD_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1")
+endfunction()
+
+foreach(part unit io sh)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+if(ISD_WITH_VULKAN)
+  foreach(part gpu image)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+      add_subdirectory(${part})
+    endif()
+  endforeach()
+endif()
