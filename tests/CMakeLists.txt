@@ -15,7 +15,7 @@ function(isd_add_test name)
     PROPERTIES ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1")
 endfunction()
 
-foreach(part unit io sh)
+foreach(part unit io sh content scene)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

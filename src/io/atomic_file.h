@@ -1,0 +1,18 @@
+// Writing an output file so that readers only ever see the old file or the complete new one: the
+// data goes to a temporary file in the same folder (same file system, so rename is atomic), which
+// replaces the target only once it is fully written. A failed or abandoned write leaves no file.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+namespace isd::io {
+
+// Creates the parent folders, calls `write_to(temp_path)`, then renames temp_path to `path`.
+// On any failure (including an exception from `write_to`) the temporary file is removed and
+// isd::Error(kFileAccess) naming `path` is thrown; an isd::Error from `write_to` keeps its code
+// and message.
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(const std::filesystem::path& temp_path)>& write_to);
+
+}  // namespace isd::io

@@ -1,0 +1,20 @@
+// Writing the renderer's outputs: linear HDR as OpenEXR (float RGB, ZIP) and a display PNG through
+// the one fixed tonemap (core/tonemap.h). Both writes are atomic (io/atomic_file.h): a failure
+// never leaves a partial file, and parent folders are created. Errors: isd::Error(kFileAccess)
+// naming the path; an empty image or one whose texel count does not match its size is kInternal.
+#pragma once
+
+#include <filesystem>
+
+#include "core/image.h"
+
+namespace isd::io {
+
+void writeExr(const std::filesystem::path& path, const ImageRGB& image);
+void writePng(const std::filesystem::path& path, const ImageRGB& image, float exposure);
+
+// Reads an EXR exactly as stored (no clamping, unlike loadEnvmap); used by tests to read outputs
+// back. Same errors as loadEnvmap.
+ImageRGB readExr(const std::filesystem::path& path);
+
+}  // namespace isd::io
