@@ -1,0 +1,272 @@
+#include "gpu/context.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "gpu/vk_check.h"
+
+namespace isd::gpu {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+constexpr const char* kLavapipeHint =
+    "no Vulkan device found. On Debian, `apt-get install mesa-vulkan-drivers` provides lavapipe "
+    "(a CPU Vulkan driver); on a GPU machine install its vendor's Vulkan driver";
+
+bool envFlag(const char* name) {
+  const char* value = std::getenv(name);
+  return value && *value && std::strcmp(value, "0") != 0;
+}
+
+bool layerAvailable(const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+  std::vector<VkLayerProperties> layers(count);
+  VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+  for (const auto& layer : layers)
+    if (std::strcmp(layer.layerName, name) == 0) return true;
+  return false;
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user) {
+  static_cast<Context*>(user)->reportValidationMessage(data->pMessage);
+  return VK_FALSE;
+}
+
+int deviceTypeRank(VkPhysicalDeviceType type) {
+  switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3;
+    default: return 4;
+  }
+}
+
+}  // namespace
+
+Context::Context(const ContextOptions& options) : quiet_(options.quiet) {
+#ifdef NDEBUG
+  bool want_validation = options.force_validation || envFlag("ISD_VALIDATION");
+#else
+  bool want_validation = true;
+#endif
+  createInstance(want_validation);
+  pickPhysicalDevice(options.device_substring);
+  createDevice();
+}
+
+Context::~Context() {
+  if (device_) {
+    vkDeviceWaitIdle(device_);
+    if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+  }
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy) destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+void Context::createInstance(bool want_validation) {
+  if (want_validation && !layerAvailable(kValidationLayer)) {
+    if (envFlag("ISD_VALIDATION_FATAL"))
+      throw Error(ExitCode::kValidation, std::string("validation was requested but ") + kValidationLayer +
+                                             " is not installed (Debian: vulkan-validationlayers)");
+    std::fprintf(stderr, "warning: %s not installed; running without validation\n", kValidationLayer);
+    want_validation = false;
+  }
+  validation_enabled_ = want_validation;
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "isd";
+  app.apiVersion = VK_API_VERSION_1_2;
+
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = onValidationMessage;
+  messenger_info.pUserData = this;
+  VkValidationFeatureEnableEXT sync_validation = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+  VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+  features.enabledValidationFeatureCount = 1;
+  features.pEnabledValidationFeatures = &sync_validation;
+  features.pNext = &messenger_info;
+
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pApplicationInfo = &app;
+  if (validation_enabled_) {
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    info.pNext = &features;
+  }
+  info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+
+  VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+  if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
+    throw Error(ExitCode::kNoDevice, std::string(kLavapipeHint) + " (vkCreateInstance: " + vkResultName(result) + ")");
+  VK_CHECK(result);
+
+  if (validation_enabled_) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw Error(ExitCode::kVulkan, "vkCreateDebugUtilsMessengerEXT is not available");
+    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+  }
+}
+
+void Context::pickPhysicalDevice(const std::string& substring) {
+  uint32_t count = 0;
+  VkResult result = vkEnumeratePhysicalDevices(instance_, &count, nullptr);
+  if (result == VK_ERROR_INITIALIZATION_FAILED || count == 0) throw Error(ExitCode::kNoDevice, kLavapipeHint);
+  VK_CHECK(result);
+  std::vector<VkPhysicalDevice> devices(count);
+  VK_CHECK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+
+  std::string names;
+  int best_rank = 1 << 30;
+  for (VkPhysicalDevice device : devices) {
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(device, &props);
+    names += std::string(names.empty() ? "" : ", ") + props.deviceName;
+    if (!substring.empty() && std::string(props.deviceName).find(substring) == std::string::npos) continue;
+    if (VK_API_VERSION_MINOR(props.apiVersion) < 2 && VK_API_VERSION_MAJOR(props.apiVersion) == 1) continue;
+    int rank = deviceTypeRank(props.deviceType);
+    if (rank < best_rank) {
+      best_rank = rank;
+      physical_device_ = device;
+      properties_ = props;
+    }
+  }
+  if (!physical_device_) {
+    if (!substring.empty())
+      throw Error(ExitCode::kNoDevice, "no Vulkan 1.2 device matches --device '" + substring + "' (found: " + names + ")");
+    throw Error(ExitCode::kNoDevice, std::string(kLavapipeHint) + " (no Vulkan 1.2 device among: " + names + ")");
+  }
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
+  if (!quiet_) std::printf("Vulkan device: %s\n", properties_.deviceName);
+  if (isCpuDevice())
+    std::fprintf(stderr, "warning: '%s' is a CPU device: timings measure the CPU rasterizer, not a GPU\n",
+                 properties_.deviceName);
+}
+
+void Context::createDevice() {
+  uint32_t family_count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(family_count);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
+  bool found = false;
+  for (uint32_t i = 0; i < family_count; ++i) {
+    VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+    if ((families[i].queueFlags & needed) == needed) {
+      queue_family_ = i;
+      found = true;
+      break;
+    }
+  }
+  if (!found) throw Error(ExitCode::kNoDevice, deviceName() + " has no graphics+compute queue");
+
+  VkPhysicalDeviceFeatures supported;
+  vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+  enabled_features_.samplerAnisotropy = supported.samplerAnisotropy;
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = queue_family_;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+  VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  info.queueCreateInfoCount = 1;
+  info.pQueueCreateInfos = &queue_info;
+  info.pEnabledFeatures = &enabled_features_;
+  VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+  pool_info.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pool_info, nullptr, &command_pool_));
+}
+
+uint32_t Context::findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags required,
+                                 VkMemoryPropertyFlags preferred) const {
+  uint32_t fallback = UINT32_MAX;
+  for (uint32_t i = 0; i < memory_properties_.memoryTypeCount; ++i) {
+    if (!(type_bits & (1u << i))) continue;
+    VkMemoryPropertyFlags flags = memory_properties_.memoryTypes[i].propertyFlags;
+    if ((flags & required) != required) continue;
+    if ((flags & preferred) == preferred) return i;
+    if (fallback == UINT32_MAX) fallback = i;
+  }
+  return fallback;
+}
+
+double Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = command_pool_;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &alloc, &cmd));
+  struct FreeOnExit {
+    VkDevice device;
+    VkCommandPool pool;
+    VkCommandBuffer cmd;
+    ~FreeOnExit() { vkFreeCommandBuffers(device, pool, 1, &cmd); }
+  } free_on_exit{device_, command_pool_, cmd};
+
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  record(cmd);
+  VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence_raw = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateFence(device_, &fence_info, nullptr, &fence_raw));
+  DeviceHandle<VkFence> fence(device_, fence_raw, vkDestroyFence);
+
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  auto start = std::chrono::steady_clock::now();
+  VK_CHECK(vkQueueSubmit(queue_, 1, &submit, fence.get()));
+  // A bounded wait: a hung device is reported, never waited on forever.
+  constexpr uint64_t kTimeoutNs = 600ull * 1000 * 1000 * 1000;
+  VkResult wait = vkWaitForFences(device_, 1, &fence_raw, VK_TRUE, kTimeoutNs);
+  if (wait == VK_TIMEOUT) throw Error(ExitCode::kVulkan, "GPU work did not finish within 600 s");
+  VK_CHECK(wait);
+  auto end = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::milli>(end - start).count();
+}
+
+void Context::reportValidationMessage(const char* message) {
+  validation_messages_.fetch_add(1);
+  std::fprintf(stderr, "vulkan validation: %s\n", message);
+}
+
+void Context::checkValidation(const char* stage) const {
+  size_t count = validation_messages_.load();
+  if (count > 0 && envFlag("ISD_VALIDATION_FATAL"))
+    throw Error(ExitCode::kValidation, std::to_string(count) + " Vulkan validation message(s) during " + stage);
+}
+
+}  // namespace isd::gpu

@@ -1,0 +1,141 @@
+// Headless image tests of `--method none` against an independent CPU computation: the camera ray
+// and reflection computed analytically per pixel centre, the envmap looked up by the CPU bilinear
+// oracle. Tolerances: the GPU filters with reduced sub-texel weight precision (8 bits on most
+// hardware) and evaluates atan/acos and the interpolated position in float, so each pixel may
+// differ by a small fraction of the spread of the four texels it blends, plus float rounding.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "image/render_fixture.h"
+#include "render/camera_setup.h"
+#include "render/irradiance.h"
+#include "render/renderer.h"
+
+namespace isd::test {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+constexpr float kTexelRangeFraction = 0.02f;  // sub-texel position error bound, as a fraction of spread
+constexpr float kRelativeRounding = 2e-4f;    // float rounding of the lookup and tint
+
+struct FloorSetup {
+  scene::Scene scene;
+  scene::Camera camera;
+  glm::vec3 tint{0.8f, 0.9f, 1.0f};
+};
+
+// A mirror floor y = -1, x in [-2, 2], z in [-6, -1], seen from the origin looking down the -Z axis.
+FloorSetup makeFloor() {
+  FloorSetup setup;
+  const glm::vec3 corners[4] = {{-2, -1, -1}, {2, -1, -1}, {2, -1, -6}, {-2, -1, -6}};
+  setup.scene = makeQuadScene(corners, glm::vec3(0, 1, 0), setup.tint);
+  setup.camera.eye = glm::vec3(0.0f);
+  setup.camera.target = glm::vec3(0.0f, -0.5f, -3.0f);
+  setup.camera.yfov_degrees = 50.0f;
+  return setup;
+}
+
+bool hitsFloor(const render::CameraFrame& frame, float px, float py) {
+  glm::vec3 d = render::cameraRay(frame, px, py, kWidth, kHeight);
+  if (d.y >= 0.0f) return false;
+  float t = (-1.0f - frame.eye.y) / d.y;
+  glm::vec3 p = frame.eye + t * d;
+  return p.x > -2.0f && p.x < 2.0f && p.z < -1.0f && p.z > -6.0f;
+}
+
+enum class PixelClass { kMirror, kBackground, kEdge };
+
+PixelClass classify(const render::CameraFrame& frame, int x, int y) {
+  int hits = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) hits += hitsFloor(frame, x + dx + 0.5f, y + dy + 0.5f);
+  return hits == 9 ? PixelClass::kMirror : hits == 0 ? PixelClass::kBackground : PixelClass::kEdge;
+}
+
+ImageRGB renderNone(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera,
+                    int mirror_mode = shared::kMirrorAll) {
+  render::RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.mirror_mode = mirror_mode;
+  settings.irradiance_sh = render::diffuseIrradianceSh(envmap);
+  render::Renderer renderer(sharedContext(), scene, envmap, settings);
+  return renderer.render(render::makeCameraFrame(camera, kWidth, kHeight, 0.01f));
+}
+
+TEST(RenderOracle, BackgroundAndFlatMirrorMatchCpuLookup) {
+  FloorSetup setup = makeFloor();
+  ImageRGB envmap = makeTestEnvmap(256);
+  ImageRGB image = renderNone(setup.scene, envmap, setup.camera);
+  render::CameraFrame frame = render::makeCameraFrame(setup.camera, kWidth, kHeight, 0.01f);
+
+  int mirror_pixels = 0, background_pixels = 0, failures = 0;
+  std::vector<float> errors;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      PixelClass kind = classify(frame, x, y);
+      if (kind == PixelClass::kEdge) continue;
+      glm::vec3 d = render::cameraRay(frame, x + 0.5f, y + 0.5f, kWidth, kHeight);
+      glm::vec3 range, expected;
+      if (kind == PixelClass::kMirror) {
+        ++mirror_pixels;
+        expected = setup.tint * sampleEquirectCpu(envmap, glm::reflect(d, glm::vec3(0, 1, 0)), &range);
+        range *= setup.tint;
+      } else {
+        ++background_pixels;
+        expected = sampleEquirectCpu(envmap, d, &range);
+      }
+      const float* got = image.at(x, y);
+      for (int c = 0; c < 3; ++c) {
+        float error = std::abs(got[c] - expected[c]);
+        errors.push_back(error / (1.0f + std::abs(expected[c])));
+        if (error > kRelativeRounding * (1.0f + std::abs(expected[c])) + kTexelRangeFraction * range[c]) {
+          if (++failures <= 5)
+            ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": GPU " << got[c] << ", CPU "
+                          << expected[c] << " (texel spread " << range[c] << ")";
+        }
+      }
+    }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(mirror_pixels, 3000) << "the floor should cover a good part of the image";
+  EXPECT_GT(background_pixels, 3000);
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 1e-3f) << "median relative error";
+}
+
+TEST(RenderOracle, SameSceneRendersIdenticallyTwice) {
+  FloorSetup setup = makeFloor();
+  ImageRGB envmap = makeTestEnvmap(256);
+  ImageRGB first = renderNone(setup.scene, envmap, setup.camera);
+  ImageRGB second = renderNone(setup.scene, envmap, setup.camera);
+  ASSERT_EQ(first.texels.size(), second.texels.size());
+  EXPECT_TRUE(first.texels == second.texels) << "two renders of the same input differ";
+}
+
+TEST(RenderOracle, DiffuseSurfaceUnderConstantEnvmapIsAlbedoTimesRadiance) {
+  // White furnace: irradiance / pi of a constant radiance c is c, so a diffuse pixel is albedo * c.
+  FloorSetup setup = makeFloor();
+  const glm::vec3 albedo(0.5f, 0.25f, 1.0f);
+  const glm::vec3 corners[4] = {{-2, -1, -1}, {2, -1, -1}, {2, -1, -6}, {-2, -1, -6}};
+  scene::Scene diffuse = makeQuadScene(corners, glm::vec3(0, 1, 0), albedo, /*metallic=*/0.0f);
+  ImageRGB envmap(64, 32);
+  const glm::vec3 radiance(0.5f, 1.0f, 2.0f);
+  for (int i = 0; i < 64 * 32; ++i)
+    for (int c = 0; c < 3; ++c) envmap.texels[3 * i + c] = radiance[c];
+  ImageRGB image = renderNone(diffuse, envmap, setup.camera, shared::kMirrorMetallic);
+  render::CameraFrame frame = render::makeCameraFrame(setup.camera, kWidth, kHeight, 0.01f);
+  int checked = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      if (classify(frame, x, y) != PixelClass::kMirror) continue;
+      ++checked;
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(image.at(x, y)[c], albedo[c] * radiance[c], 1e-4f) << x << "," << y;
+    }
+  EXPECT_GT(checked, 3000);
+}
+
+}  // namespace
+}  // namespace isd::test
