@@ -22,6 +22,10 @@ add_compile_options(-Wall -Wextra)
 # The shared assets folder lives beside the checkout; tests skip when it is absent.
 get_filename_component(ISD_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" ABSOLUTE)
 
+# ISD_WITH_VULKAN=OFF builds the math core, the file readers and the `isd sh`/`isd stress`
+# commands with no Vulkan at all (the math core must stand alone).
+option(ISD_WITH_VULKAN "Build the Vulkan renderer" ON)
+
 find_package(OpenEXR REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -32,9 +36,6 @@ if(ISD_WITH_VULKAN)
   find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 endif()
 
-# ISD_WITH_VULKAN=OFF builds the math core, the file readers and the `isd sh`/`isd stress`
-# commands with no Vulkan at all (the math core must stand alone).
-option(ISD_WITH_VULKAN "Build the Vulkan renderer" ON)
 
 # During bring-up some parts may not exist yet; a missing part is reported, not fatal.
 macro(isd_add_part dir)

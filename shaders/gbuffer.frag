@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Geometry pass: writes world position + surface id, viewer-facing normal + material, and the
 // linear base colour + metallic factor (layouts in shared.h).
 #include "shared.h"

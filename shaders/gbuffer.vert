@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Geometry pass: world-space vertices (flattened by the loader) -> G-buffer attributes.
 #include "shared.h"
 

@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Deferred shading, `--method none`: the background shows the envmap along the camera ray; a
 // mirror pixel shows base colour x envmap along the reflected ray r = v - 2 (v.n) n; with
 // `--mirror metallic` a non-metal is diffuse, lit by the envmap's band-2 SH irradiance.

@@ -2,8 +2,8 @@
 
 #include <array>
 
-#include "gbuffer_frag.spv.h"
-#include "gbuffer_vert.spv.h"
+#include "shaders/gbuffer_frag.spv.h"
+#include "shaders/gbuffer_vert.spv.h"
 #include "gpu/vk_check.h"
 
 namespace isd::render {

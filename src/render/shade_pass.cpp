@@ -3,7 +3,7 @@
 #include <array>
 #include <cstring>
 
-#include "shade_comp.spv.h"
+#include "shaders/shade_comp.spv.h"
 
 namespace isd::render {
 
