@@ -74,7 +74,7 @@ void expectOutwardWinding(const isd::content::MeshData& mesh) {
     const glm::vec3 geometric = glm::cross(edge1, edge2);
     // Pole triangles of a UV sphere have two coincident corners: their cross product is rounding
     // noise (sine of the angle < 1e-4), not a direction.
-    if (glm::length(geometric) < 1e-4f * glm::length(edge1) * glm::length(edge2)) continue;
+    if (glm::length(geometric) <= 1e-4f * glm::length(edge1) * glm::length(edge2)) continue;
     const glm::vec3 shading = mesh.normals[mesh.indices[i]] + mesh.normals[mesh.indices[i + 1]] +
                               mesh.normals[mesh.indices[i + 2]];
     ASSERT_GT(glm::dot(geometric, shading), 0.0f) << "triangle " << i / 3;
