@@ -17,7 +17,8 @@ if(ISD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra)
+# Vulkan structs are value-initialised from their sType alone (`VkFoo info{VK_STRUCTURE_TYPE_FOO}`).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 # The shared assets folder lives beside the checkout; tests skip when it is absent.
 get_filename_component(ISD_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" ABSOLUTE)

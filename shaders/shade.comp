@@ -14,11 +14,12 @@ layout(set = 0, binding = kBindingGbufferPosition, rgba32f) uniform readonly ima
 layout(set = 0, binding = kBindingGbufferNormal, rgba32f) uniform readonly image2D gbuffer_normal;
 layout(set = 0, binding = kBindingGbufferAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
 layout(set = 0, binding = kBindingEnvmap) uniform sampler2D envmap;
-layout(set = 0, binding = kBindingShadeOutput, rgba32f) uniform writeonly image2D out_color;
+layout(set = 0, binding = kBindingShadeOutput, rgba32f) uniform image2D out_color;
+layout(push_constant) uniform Push { ShadePush push; };
 
 vec3 cameraRay(ivec2 pixel) {
   vec2 size = vec2(u.size_mode.xy);
-  vec2 centre = vec2(pixel) + 0.5 + u.jitter_pixels.xy;
+  vec2 centre = vec2(pixel) + 0.5 + push.jitter_pixels.xy;
   vec2 ndc = vec2(2.0 * centre.x / size.x - 1.0, 1.0 - 2.0 * centre.y / size.y);
   return normalize(u.forward.xyz + ndc.x * u.right_scaled.xyz + ndc.y * u.up_scaled.xyz);
 }
@@ -43,5 +44,7 @@ void main() {
       color = albedo.rgb * max(evalShBand2(u.irradiance_sh, normal), vec3(0.0));
     }
   }
+  color *= push.accumulate.x;
+  if (push.accumulate.y != 0.0) color += imageLoad(out_color, pixel).rgb;
   imageStore(out_color, pixel, vec4(color, 1.0));
 }

@@ -39,6 +39,40 @@ ISD_CONST(int, kBindingGbufferAlbedo, 3);
 ISD_CONST(int, kBindingEnvmap, 4);
 ISD_CONST(int, kBindingShadeOutput, 5);
 
+// Descriptor bindings of the curvature pass (set 0).
+ISD_CONST(int, kBindingCurvatureUniforms, 0);
+ISD_CONST(int, kBindingCurvaturePosition, 1);
+ISD_CONST(int, kBindingCurvatureNormal, 2);
+ISD_CONST(int, kBindingCurvatureAlbedo, 3);
+ISD_CONST(int, kBindingKernelAxis, 4);    // out: xyz = reflected direction r, w = sigma_major (rad)
+ISD_CONST(int, kBindingKernelMajor, 5);   // out: xyz = major axis t (unit, orthogonal to r), w = sigma_minor
+ISD_CONST(int, kBindingNormalDx, 6);      // out: xyz = dn/dx per pixel, w = 1 if the x difference was usable
+ISD_CONST(int, kBindingNormalDy, 7);      // out: xyz = dn/dy per pixel, w = 1 if the y difference was usable
+
+// Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
+// the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
+ISD_CONST(float, kPixelFilterVariance, 1.0 / 12.0);
+// A neighbour whose normal turns by more than 60 degrees is across a crease, not the same smooth
+// surface, and is not used for a difference.
+ISD_CONST(float, kCreaseCosine, 0.5);
+
+// Descriptor bindings of the ISD pass (set 0).
+ISD_CONST(int, kBindingIsdParams, 0);
+ISD_CONST(int, kBindingIsdKernelAxis, 1);
+ISD_CONST(int, kBindingIsdKernelMajor, 2);
+ISD_CONST(int, kBindingIsdAlbedo, 3);
+ISD_CONST(int, kBindingIsdDirections, 4);  // std430 vec4[D]: shared direction set, canonical kernel frame
+ISD_CONST(int, kBindingIsdTable, 5);       // std430 float[]: weights, layout in IsdParams
+ISD_CONST(int, kBindingIsdEnv, 6);         // std430 vec4[(L+1)^2]: windowed env SH, rgb
+ISD_CONST(int, kBindingIsdOutput, 7);
+ISD_CONST(int, kBindingIsdStats, 8);       // std430 uint[4]: pixels on each path (IsdPath)
+
+// Which path a mirror pixel took (index into the stats buffer).
+ISD_CONST(int, kIsdPathDelta, 0);      // footprint below the table: E_L at r
+ISD_CONST(int, kIsdPathTable, 1);      // inside the table
+ISD_CONST(int, kIsdPathClampedTop, 2); // wider than the table: its widest entry
+ISD_CONST(int, kIsdPathCount, 3);
+
 #ifdef __cplusplus
 #define ISD_STRUCT(name) struct name
 #else
@@ -65,9 +99,26 @@ ISD_STRUCT(ShadeUniforms) {
   vec4 forward;        // xyz
   vec4 right_scaled;   // xyz
   vec4 up_scaled;      // xyz
-  vec4 jitter_pixels;  // xy: sub-pixel offset of this sample in pixels (0 for the pixel centre)
   ivec4 size_mode;     // x = width, y = height, z = mirror mode (kMirrorAll / kMirrorMetallic)
   vec4 irradiance_sh[9];  // rgb: band 0-2 SH of the envmap convolved with the clamped cosine / pi
+};
+
+// ISD pass parameters. Table weights hold pi_l lambda_l^m (window already in the env
+// coefficients) for band l and direction m at grid cell (sigma index i, aspect index j):
+//   weights[((j * sigma_count + i) * (lmax + 1) + l) * direction_count + m]
+// with log(sigma_major) = log_sigma_min + i * log_sigma_step and
+// aspect = sigma_minor / sigma_major = aspect_min + j * aspect_step.
+ISD_STRUCT(IsdParams) {
+  ivec4 grid;   // x = sigma_count, y = aspect_count, z = direction_count (2L+1), w = lmax
+  vec4 range;   // x = log_sigma_min, y = log_sigma_step, z = aspect_min, w = aspect_step
+  ivec4 size;   // x = width, y = height
+};
+
+// Shading pass push constants: one sub-pixel sample of a pixel (SSAA records N x N of them in one
+// command buffer, so per-sample values cannot live in the uniform buffer).
+ISD_STRUCT(ShadePush) {
+  vec4 jitter_pixels;  // xy: offset of this sample from the pixel centre, in pixels
+  vec4 accumulate;     // x: weight of this sample; y: 1 adds to the output, 0 overwrites it
 };
 
 #ifdef __cplusplus

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <chrono>
+#include <cstring>
 #include <string>
 
 #include "core/error.h"
@@ -39,46 +40,130 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
                          VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                          VK_ACCESS_SHADER_WRITE_BIT);
   });
+  uniforms_ = gpu::Buffer(context, sizeof(shared::ShadeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                          gpu::Buffer::Memory::kHostVisible);
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
-  shade_ = std::make_unique<ShadePass>(context, *gbuffer_, envmap_, output_);
+  shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_);
+  if (settings.isd) {
+    curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height);
+    isd_ = std::make_unique<IsdPass>(context, *gbuffer_, *curvature_, output_, settings.isd->table,
+                                     settings.isd->env, settings.isd->variant, settings.isd->shader_cache_dir);
+  }
 }
 
-ImageRGB Renderer::render(const CameraFrame& camera, FrameTimings* timings) {
-  shared::GbufferPush push{};
-  push.view_projection = camera.view_projection;
-  push.jitter_ndc = glm::vec4(0.0f);
+glm::vec2 ssaaOffset(int i, int j, int n) {
+  return glm::vec2((i + 0.5f) / n - 0.5f, (j + 0.5f) / n - 0.5f);
+}
 
+void Renderer::recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
+                            bool accumulate) const {
+  shared::GbufferPush gbuffer_push{};
+  gbuffer_push.view_projection = camera.view_projection;
+  // A pixel offset d moves NDC by 2d/size (NDC y points down like pixel rows).
+  gbuffer_push.jitter_ndc = glm::vec4(2.0f * offset.x / settings_.width, 2.0f * offset.y / settings_.height, 0, 0);
+  gbuffer_->record(cmd, gbuffer_push);
+
+  // The output's previous writers (an earlier sample, an earlier frame's read-back) come first.
+  VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  before.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT;
+  before.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &before, 0, nullptr, 0, nullptr);
+  shared::ShadePush shade_push{};
+  shade_push.jitter_pixels = glm::vec4(offset, 0.0f, 0.0f);
+  shade_push.accumulate = glm::vec4(weight, accumulate ? 1.0f : 0.0f, 0.0f, 0.0f);
+  shade_->record(cmd, shade_push);
+}
+
+void Renderer::writeUniforms(const CameraFrame& camera) {
   shared::ShadeUniforms uniforms{};
   uniforms.eye = glm::vec4(camera.eye, 1.0f);
   uniforms.forward = glm::vec4(camera.forward, 0.0f);
   uniforms.right_scaled = glm::vec4(camera.right_scaled, 0.0f);
   uniforms.up_scaled = glm::vec4(camera.up_scaled, 0.0f);
-  uniforms.jitter_pixels = glm::vec4(0.0f);
   uniforms.size_mode = glm::ivec4(settings_.width, settings_.height, settings_.mirror_mode, 0);
   for (int i = 0; i < 9; ++i) uniforms.irradiance_sh[i] = glm::vec4(settings_.irradiance_sh[i], 0.0f);
-  shade_->setUniforms(uniforms);
+  std::memcpy(uniforms_.mapped(), &uniforms, sizeof(uniforms));
+}
 
+ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request, FrameTimings* timings) {
+  writeUniforms(camera);
   FrameTimings local;
-  local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) { gbuffer_->record(cmd, push); });
-  local.shade_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
-    // The previous frame's read-back of the output must finish before this frame overwrites it.
-    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    barrier.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier,
-                         0, nullptr, 0, nullptr);
-    shade_->record(cmd);
-  });
+  if (request.method == Method::kSsaa) {
+    const int n = request.ssaa;
+    if (n < 1 || n > kMaxSsaa)
+      throw Error(ExitCode::kUsage, "--ssaa must be in 1.." + std::to_string(kMaxSsaa) + " (got " + std::to_string(n) + ")");
+    const float weight = 1.0f / static_cast<float>(n * n);
+    local.frame_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) recordSample(cmd, camera, ssaaOffset(i, j, n), weight, i + j > 0);
+    });
+  } else {
+    if (request.method == Method::kIsd && !isd_)
+      throw Error(ExitCode::kInternal, "the renderer was configured without ISD");
+    shared::GbufferPush push{};
+    push.view_projection = camera.view_projection;
+    local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) { gbuffer_->record(cmd, push); });
+    local.shade_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+      barrier.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+      barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+                           &barrier, 0, nullptr, 0, nullptr);
+      shared::ShadePush shade_push{};
+      shade_push.accumulate = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+      shade_->record(cmd, shade_push);
+    });
+    if (request.method == Method::kIsd) {
+      // Each compute pass is its own submission: lavapipe's compute timestamps are wrong, fences are not.
+      local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        computeToComputeBarrier(cmd);
+        curvature_->record(cmd);
+      });
+      local.isd_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        computeToComputeBarrier(cmd);
+        isd_->record(cmd);
+      });
+      local.isd_paths = isd_->pathCounts();
+    }
+    local.frame_ms = local.gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
+  }
+  ImageRGB image = readBack(local);
+  if (timings) *timings = local;
+  context_.checkValidation("rendering");
+  return image;
+}
 
+KernelImages Renderer::readKernelImages() {
+  if (!curvature_) throw Error(ExitCode::kInternal, "kernel images exist only for the ISD method");
+  const int w = settings_.width, h = settings_.height;
+  auto fetch = [&](const gpu::Image& image) { return gpu::downloadRgba32f(context_, image, VK_IMAGE_LAYOUT_GENERAL); };
+  std::vector<float> axis = fetch(curvature_->kernelAxis()), major = fetch(curvature_->kernelMajor());
+  std::vector<float> dndx = fetch(curvature_->normalDx()), dndy = fetch(curvature_->normalDy());
+  KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h)};
+  for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      images.reflected.texels[3 * i + c] = axis[4 * i + c];
+      images.major_axis.texels[3 * i + c] = major[4 * i + c];
+      images.normal_dx.texels[3 * i + c] = dndx[4 * i + c];
+      images.normal_dy.texels[3 * i + c] = dndy[4 * i + c];
+    }
+    float sigma_major = axis[4 * i + 3], sigma_minor = major[4 * i + 3];
+    images.sigmas.texels[3 * i + 0] = sigma_major;
+    images.sigmas.texels[3 * i + 1] = sigma_minor;
+    images.sigmas.texels[3 * i + 2] = sigma_major > 0.0f ? sigma_minor / sigma_major : 0.0f;
+  }
+  return images;
+}
+
+ImageRGB Renderer::readBack(FrameTimings& timings) {
   auto start = std::chrono::steady_clock::now();
   std::vector<float> rgba = gpu::downloadRgba32f(context_, output_, VK_IMAGE_LAYOUT_GENERAL);
   ImageRGB image(settings_.width, settings_.height);
   for (size_t i = 0, n = static_cast<size_t>(settings_.width) * settings_.height; i < n; ++i)
     for (int c = 0; c < 3; ++c) image.texels[3 * i + c] = rgba[4 * i + c];
-  local.readback_ms =
+  timings.readback_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (timings) *timings = local;
-  context_.checkValidation("rendering");
   return image;
 }
 

@@ -1,22 +1,36 @@
-// One frame of `--method none`: G-buffer pass, then the shading pass, read back as linear HDR.
-// The renderer owns every GPU resource of a (scene, envmap, resolution); frames only re-record.
+// One frame of a method: `none` (G-buffer + shading), `ssaa` (N x N jittered G-buffer + shading
+// samples, box filter) or `isd` (G-buffer + shading + curvature + ISD), read back as linear HDR.
+// The renderer owns every GPU resource of a (scene, envmap, resolution); frames only re-record,
+// and only the passes a configured method needs are created.
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <glm/glm.hpp>
 
 #include "core/image.h"
 #include "gpu/context.h"
 #include "render/camera_setup.h"
+#include "render/curvature_pass.h"
 #include "render/envmap_texture.h"
 #include "render/gbuffer_pass.h"
 #include "render/gpu_scene.h"
+#include "render/isd_pass.h"
 #include "render/shade_pass.h"
 #include "scene/scene.h"
 
 namespace isd::render {
+
+// What the ISD method needs beyond the envmap texture.
+struct IsdSetup {
+  IsdTableData table;
+  sh::ShCoefficientsRGB env;  // windowed, lmax == table.lmax
+  IsdVariant variant = IsdVariant::kGenerated;
+  std::filesystem::path shader_cache_dir;
+};
 
 struct RenderSettings {
   int width = 640;
@@ -24,28 +38,66 @@ struct RenderSettings {
   int mirror_mode = shared::kMirrorAll;
   // Band 0-2 SH of the envmap convolved with the clamped cosine / pi (for diffuse surfaces).
   std::array<glm::vec3, 9> irradiance_sh{};
+  std::optional<IsdSetup> isd;  // set to enable Method::kIsd (builds the curvature and ISD passes)
+};
+
+enum class Method { kNone, kSsaa, kIsd };
+
+struct FrameRequest {
+  Method method = Method::kNone;
+  int ssaa = 1;  // N for N x N supersampling (box filter, sample centres of an N x N grid)
 };
 
 struct FrameTimings {
-  double gbuffer_ms = 0;  // fence-timed submission
-  double shade_ms = 0;    // fence-timed submission
+  double gbuffer_ms = 0;    // each pass its own fence-timed submission (none, isd)
+  double shade_ms = 0;
+  double curvature_ms = 0;  // isd
+  double isd_ms = 0;        // isd
+  double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
+  IsdPathCounts isd_paths;  // isd
+};
+
+constexpr int kMaxSsaa = 32;
+
+// Sub-pixel offset (in pixels, from the pixel centre) of sample (i, j) of an N x N grid.
+glm::vec2 ssaaOffset(int i, int j, int n);
+
+// The per-pixel kernel of the last ISD frame, for --aov output and tests.
+struct KernelImages {
+  ImageRGB reflected;    // r
+  ImageRGB major_axis;   // t
+  ImageRGB sigmas;       // (sigma_major, sigma_minor, sigma_minor / sigma_major), radians
+  ImageRGB normal_dx;    // dn/dx
+  ImageRGB normal_dy;    // dn/dy
 };
 
 class Renderer {
  public:
+  // `envmap` is what the shading pass samples: the full map, or E_L for the band-limited comparison.
   Renderer(gpu::Context& context, const scene::Scene& scene, const ImageRGB& envmap, const RenderSettings& settings);
 
-  ImageRGB render(const CameraFrame& camera, FrameTimings* timings = nullptr);
+  ImageRGB render(const CameraFrame& camera, const FrameRequest& request = {}, FrameTimings* timings = nullptr);
+  KernelImages readKernelImages();
+  double isdShaderGenerationMs() const { return isd_ ? isd_->shaderGenerationMs() : 0.0; }
+  bool isdShaderFromCache() const { return isd_ && isd_->shaderFromCache(); }
 
  private:
+  void writeUniforms(const CameraFrame& camera);
+  void recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
+                    bool accumulate) const;
+  ImageRGB readBack(FrameTimings& timings);
+
   gpu::Context& context_;
   RenderSettings settings_;
   GpuScene scene_;
   EnvmapTexture envmap_;
+  gpu::Buffer uniforms_;  // shared::ShadeUniforms, host visible
   gpu::Image output_;
   std::unique_ptr<GbufferPass> gbuffer_;
   std::unique_ptr<ShadePass> shade_;
+  std::unique_ptr<CurvaturePass> curvature_;
+  std::unique_ptr<IsdPass> isd_;
 };
 
 // Checks a requested resolution against the documented limit (16384) and the device's limits;

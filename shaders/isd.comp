@@ -1,0 +1,81 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The ISD pass (Soler et al. 2015): per mirror pixel, the integral of the envmap against the
+// pixel's anisotropic Gaussian, as a sum over the shared direction set d_m rotated into the
+// pixel's kernel frame R = [t, r x t, r]:
+//   I = sum_l sum_m (pi_l lambda_l^m) sum_k e_l^k y_l^k(R d_m)          (Funk-Hecke, §1.4)
+// with pi_l lambda_l^m interpolated bilinearly from the decomposition table in
+// (log sigma_major, aspect). Footprints below the table use the delta limit E_L(r); wider ones
+// the table's widest entry. The result replaces the mirror pixels the shading pass wrote.
+#include "shared.h"
+
+layout(constant_id = 0) const int kLmax = 15;
+layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
+
+layout(std140, set = 0, binding = kBindingIsdParams) uniform Params { IsdParams p; };
+layout(set = 0, binding = kBindingIsdKernelAxis, rgba32f) uniform readonly image2D kernel_axis;
+layout(set = 0, binding = kBindingIsdKernelMajor, rgba32f) uniform readonly image2D kernel_major;
+layout(set = 0, binding = kBindingIsdAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
+layout(std430, set = 0, binding = kBindingIsdDirections) readonly buffer Directions { vec4 directions[]; };
+layout(std430, set = 0, binding = kBindingIsdTable) readonly buffer Table { float weights[]; };
+layout(std430, set = 0, binding = kBindingIsdEnv) readonly buffer Env { vec4 env[]; };
+layout(set = 0, binding = kBindingIsdOutput, rgba32f) uniform writeonly image2D out_color;
+layout(std430, set = 0, binding = kBindingIsdStats) buffer Stats { uint path_counts[]; };
+
+#include "isd_env_bands.glsl"
+
+// World direction -> SH frame (docs/conventions.md).
+vec3 toShFrame(vec3 d) { return vec3(-d.z, -d.x, d.y); }
+
+vec3 envAt(vec3 world_direction) {
+  envBands(toShFrame(world_direction));
+  vec3 sum = vec3(0.0);
+  for (int l = 0; l <= kLmax; ++l) sum += bands[l];
+  return sum;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(pixel, p.size.xy))) return;
+  vec4 axis = imageLoad(kernel_axis, pixel);
+  if (axis.xyz == vec3(0.0)) return;  // not a mirror pixel (the curvature pass wrote zeros)
+  vec4 major = imageLoad(kernel_major, pixel);
+  vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
+  vec3 r = axis.xyz;
+  float sigma_major = axis.w;
+
+  float sigma_position = (log(max(sigma_major, 1e-30)) - p.range.x) / p.range.y;
+  if (!(sigma_position >= 0.0)) {  // below the table (or a zero/NaN footprint): the delta limit
+    atomicAdd(path_counts[kIsdPathDelta], 1u);
+    imageStore(out_color, pixel, vec4(albedo * envAt(r), 1.0));
+    return;
+  }
+  int sigma_count = p.grid.x, aspect_count = p.grid.y, direction_count = p.grid.z;
+  bool clamped = sigma_position > float(sigma_count - 1);
+  atomicAdd(path_counts[clamped ? kIsdPathClampedTop : kIsdPathTable], 1u);
+  sigma_position = min(sigma_position, float(sigma_count - 1));
+  float aspect = clamp(major.w / sigma_major, p.range.z, p.range.z + p.range.w * float(aspect_count - 1));
+  float aspect_position = (aspect - p.range.z) / p.range.w;
+  int i0 = min(int(sigma_position), sigma_count - 2), j0 = min(int(aspect_position), aspect_count - 2);
+  float fi = sigma_position - float(i0), fj = aspect_position - float(j0);
+  int band_stride = direction_count, cell_stride = (kLmax + 1) * direction_count;
+  int cell00 = (j0 * sigma_count + i0) * cell_stride;
+  int cell10 = cell00 + cell_stride;
+  int cell01 = cell00 + sigma_count * cell_stride;
+  int cell11 = cell01 + cell_stride;
+  float w00 = (1.0 - fi) * (1.0 - fj), w10 = fi * (1.0 - fj), w01 = (1.0 - fi) * fj, w11 = fi * fj;
+
+  vec3 t = major.xyz;
+  mat3 frame = mat3(t, cross(r, t), r);
+  vec3 sum = vec3(0.0);
+  for (int m = 0; m < direction_count; ++m) {
+    envBands(toShFrame(frame * directions[m].xyz));
+    for (int l = 0; l <= kLmax; ++l) {
+      int offset = l * band_stride + m;
+      float weight = w00 * weights[cell00 + offset] + w10 * weights[cell10 + offset] +
+                     w01 * weights[cell01 + offset] + w11 * weights[cell11 + offset];
+      sum += weight * bands[l];
+    }
+  }
+  imageStore(out_color, pixel, vec4(albedo * sum, 1.0));
+}

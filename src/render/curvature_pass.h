@@ -1,0 +1,34 @@
+// The screen-space curvature buffer and per-pixel anisotropic Gaussian (shaders/curvature.comp).
+// Outputs, all RGBA32F in GENERAL layout:
+//   kernelAxis():  xyz = reflected direction r, w = sigma_major (radians)
+//   kernelMajor(): xyz = major axis t (unit, orthogonal to r), w = sigma_minor (radians)
+//   normalDx(), normalDy(): xyz = dn/dx, dn/dy per pixel, w = 1 when that difference was usable
+// The kernel frame is R = [t, r x t, r] (canonical kernel: centre +z, major axis +x).
+#pragma once
+
+#include "gpu/buffer.h"
+#include "gpu/image.h"
+#include "render/compute_pass.h"
+#include "render/gbuffer_pass.h"
+
+namespace isd::render {
+
+class CurvaturePass {
+ public:
+  CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const gpu::Buffer& uniforms, uint32_t width,
+                uint32_t height);
+
+  void record(VkCommandBuffer cmd) const;
+
+  const gpu::Image& kernelAxis() const { return kernel_axis_; }
+  const gpu::Image& kernelMajor() const { return kernel_major_; }
+  const gpu::Image& normalDx() const { return normal_dx_; }
+  const gpu::Image& normalDy() const { return normal_dy_; }
+
+ private:
+  uint32_t width_, height_;
+  gpu::Image kernel_axis_, kernel_major_, normal_dx_, normal_dy_;
+  ComputePass pass_;
+};
+
+}  // namespace isd::render

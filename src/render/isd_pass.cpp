@@ -1,0 +1,100 @@
+#include "render/isd_pass.h"
+
+#include <cstring>
+
+#include "core/error.h"
+#include "render/isd_shader_source.h"
+#include "shaders/isd_comp.spv.h"
+#include "shared.h"
+
+namespace isd::render {
+
+IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
+                 const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env,
+                 IsdVariant variant, const std::filesystem::path& shader_cache_dir)
+    : width_(output.width()), height_(output.height()) {
+  const int directions = 2 * table.lmax + 1;
+  if (env.lmax != table.lmax || static_cast<int>(table.directions.size()) != directions ||
+      table.weights.size() != static_cast<size_t>(table.sigma_count) * table.aspect_count * (table.lmax + 1) * directions ||
+      table.sigma_count < 2 || table.aspect_count < 2)
+    throw Error(ExitCode::kInternal, "ISD table and envmap coefficients disagree on their sizes");
+
+  shared::IsdParams params{};
+  params.grid = glm::ivec4(table.sigma_count, table.aspect_count, directions, table.lmax);
+  params.range = glm::vec4(table.log_sigma_min, table.log_sigma_step, table.aspect_min, table.aspect_step);
+  params.size = glm::ivec4(width_, height_, 0, 0);
+  std::vector<glm::vec4> env_rgb;
+  for (const auto& c : env.rgb) env_rgb.emplace_back(c[0], c[1], c[2], 0.0f);
+
+  params_ = gpu::Buffer::createWithData(context, &params, sizeof(params), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  directions_ = gpu::Buffer::createWithData(context, table.directions.data(),
+                                            table.directions.size() * sizeof(glm::vec4),
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  weights_ = gpu::Buffer::createWithData(context, table.weights.data(), table.weights.size() * sizeof(float),
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  env_ = gpu::Buffer::createWithData(context, env_rgb.data(), env_rgb.size() * sizeof(glm::vec4),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  stats_ = gpu::Buffer(context, shared::kIsdPathCount * sizeof(uint32_t),
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       gpu::Buffer::Memory::kHostVisible);
+
+  const std::array<VkDescriptorSetLayoutBinding, 9> bindings{{
+      computeBinding(shared::kBindingIsdParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
+      computeBinding(shared::kBindingIsdKernelAxis, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+      computeBinding(shared::kBindingIsdKernelMajor, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+      computeBinding(shared::kBindingIsdAlbedo, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+      computeBinding(shared::kBindingIsdDirections, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingIsdTable, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingIsdEnv, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingIsdOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
+      computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+  }};
+  int32_t lmax_constant = table.lmax;
+  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
+  VkSpecializationInfo specialization{1, &entry, sizeof(int32_t), &lmax_constant};
+  if (variant == IsdVariant::kGenerated) {
+    GeneratedShader shader = generatedIsdShader(env, shader_cache_dir);
+    shader_generation_ms_ = shader.generate_ms;
+    shader_from_cache_ = shader.from_cache;
+    pass_ = ComputePass(context, shader.spirv, bindings, 0, &specialization);
+  } else {
+    pass_ = ComputePass(context, kSpirv_isd_comp, bindings, 0, &specialization);
+  }
+
+  gpu::DescriptorSet& set = pass_.descriptors();
+  const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
+  const VkDescriptorType storage_image = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  const VkDescriptorType storage_buffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  set.writeBuffer(shared::kBindingIsdParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, params_.get(), params_.size());
+  set.writeImage(shared::kBindingIsdKernelAxis, storage_image, curvature.kernelAxis().view(), general);
+  set.writeImage(shared::kBindingIsdKernelMajor, storage_image, curvature.kernelMajor().view(), general);
+  set.writeImage(shared::kBindingIsdAlbedo, storage_image, gbuffer.albedo().view(), general);
+  set.writeBuffer(shared::kBindingIsdDirections, storage_buffer, directions_.get(), directions_.size());
+  set.writeBuffer(shared::kBindingIsdTable, storage_buffer, weights_.get(), weights_.size());
+  set.writeBuffer(shared::kBindingIsdEnv, storage_buffer, env_.get(), env_.size());
+  set.writeImage(shared::kBindingIsdOutput, storage_image, output.view(), general);
+  set.writeBuffer(shared::kBindingIsdStats, storage_buffer, stats_.get(), stats_.size());
+}
+
+void IsdPass::record(VkCommandBuffer cmd) const {
+  vkCmdFillBuffer(cmd, stats_.get(), 0, VK_WHOLE_SIZE, 0);
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0,
+                       nullptr, 0, nullptr);
+  pass_.record(cmd, {}, width_, height_);
+  VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  to_host.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
+                       nullptr, 0, nullptr);
+}
+
+IsdPathCounts IsdPass::pathCounts() const {
+  uint32_t counts[shared::kIsdPathCount];
+  std::memcpy(counts, stats_.mapped(), sizeof(counts));
+  return {counts[shared::kIsdPathDelta], counts[shared::kIsdPathTable], counts[shared::kIsdPathClampedTop]};
+}
+
+}  // namespace isd::render

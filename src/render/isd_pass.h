@@ -1,0 +1,56 @@
+// The ISD pass (shaders/isd.comp): integrates the envmap's SH against each mirror pixel's
+// anisotropic Gaussian through the precomputed decomposition table. Reads the curvature pass's
+// kernel images and overwrites mirror pixels of the output; counts the path each pixel took.
+#pragma once
+
+#include <array>
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+#include "gpu/buffer.h"
+#include "render/compute_pass.h"
+#include "render/curvature_pass.h"
+#include "render/gbuffer_pass.h"
+#include "sh/sh_coefficients.h"
+
+namespace isd::render {
+
+// The decomposition table as the GPU reads it (layout documented at shared::IsdParams).
+struct IsdTableData {
+  int lmax = 0;
+  int sigma_count = 0;
+  int aspect_count = 0;
+  float log_sigma_min = 0, log_sigma_step = 0;
+  float aspect_min = 0, aspect_step = 0;
+  std::vector<glm::vec4> directions;  // 2 lmax + 1, canonical kernel frame (xyz)
+  std::vector<float> weights;         // pi_l lambda_l^m per cell, band, direction
+};
+
+enum class IsdVariant { kGenerated, kGeneric };
+
+struct IsdPathCounts {
+  uint32_t delta = 0, table = 0, clamped_top = 0;
+};
+
+class IsdPass {
+ public:
+  IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
+          const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env, IsdVariant variant,
+          const std::filesystem::path& shader_cache_dir);
+
+  // Zeroes the path counters and dispatches.
+  void record(VkCommandBuffer cmd) const;
+  IsdPathCounts pathCounts() const;
+  double shaderGenerationMs() const { return shader_generation_ms_; }
+  bool shaderFromCache() const { return shader_from_cache_; }
+
+ private:
+  uint32_t width_, height_;
+  gpu::Buffer params_, directions_, weights_, env_, stats_;
+  ComputePass pass_;
+  double shader_generation_ms_ = 0;
+  bool shader_from_cache_ = false;
+};
+
+}  // namespace isd::render

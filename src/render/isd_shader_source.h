@@ -1,0 +1,35 @@
+// The ISD shader in two variants (background §8):
+//  - generic: shaders/isd.comp as built, env coefficients and recurrence constants read in loops
+//    (the variant for GPUs with fast uniform loads, and the cross-check);
+//  - generated: the same shader with envBands() fully unrolled, recurrence constants and the
+//    envmap's coefficients as literals, compiled at run time. On lavapipe 22.3 this is the fast one:
+//    it has no scalar path for loop-indexed buffer loads.
+// Generated SPIR-V is cached on disk under a hash of its full source.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sh/sh_coefficients.h"
+
+namespace isd::render {
+
+// GLSL defining `vec3 bands[kLmax + 1]` and `void envBands(vec3 s)` for these coefficients,
+// unrolled; the same math as shaders/include/generic/isd_env_bands.glsl.
+std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env);
+
+struct GeneratedShader {
+  std::vector<uint32_t> spirv;
+  bool from_cache = false;
+  double generate_ms = 0;  // source generation + compilation (0 when cached)
+};
+
+// The generated ISD shader for `env`; `cache_dir` empty disables the cache.
+GeneratedShader generatedIsdShader(const sh::ShCoefficientsRGB& env, const std::filesystem::path& cache_dir);
+
+// FNV-1a, 64 bits: cache keys (not security).
+uint64_t fnv1a64(const std::string& bytes);
+
+}  // namespace isd::render
