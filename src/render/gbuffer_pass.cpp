@@ -142,9 +142,11 @@ void GbufferPass::createPipeline(gpu::Context& context, uint32_t texture_count) 
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
   raster.cullMode = VK_CULL_MODE_NONE;  // two-sided: mirrors are seen from either side
-  // glTF fronts are counter-clockwise seen from the viewer; the projection flips y (row 0 at the
-  // top), which turns that into clockwise in Vulkan's framebuffer coordinates.
-  raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+  // glTF fronts are counter-clockwise seen from the viewer. Vulkan's facing is the sign of the
+  // area in framebuffer coordinates (y down), and our projection flips y as well (row 0 at the
+  // top), so the two flips cancel: counter-clockwise. (Checked by the curvature test, whose dn/dx
+  // changes sign if a front face reads as a back face.)
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;

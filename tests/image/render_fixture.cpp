@@ -49,6 +49,35 @@ scene::Scene makeQuadScene(const glm::vec3 corners[4], glm::vec3 normal, glm::ve
   return scene;
 }
 
+scene::Scene makeSphereScene(glm::vec3 centre, float radius, int rings, int segments, glm::vec3 base_color) {
+  scene::Scene scene;
+  scene.source = "test sphere";
+  for (int i = 0; i <= rings; ++i) {
+    float theta = std::numbers::pi_v<float> * i / rings;
+    for (int j = 0; j <= segments; ++j) {
+      float phi = 2.0f * std::numbers::pi_v<float> * j / segments;
+      glm::vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      scene.vertices.push_back({centre + radius * n, n, glm::vec2(float(j) / segments, float(i) / rings), 0u, 1u});
+    }
+  }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      uint32_t a = i * (segments + 1) + j, b = a + 1, c = a + segments + 1, d = c + 1;
+      // Counter-clockwise seen from outside.
+      scene.indices.insert(scene.indices.end(), {a, b, c, b, d, c});
+    }
+  scene::Material material;
+  material.name = "sphere";
+  material.base_color = glm::vec4(base_color, 1.0f);
+  material.metallic = 1.0f;
+  material.roughness = 0.0f;
+  scene.materials.push_back(material);
+  scene.bbox_min = centre - glm::vec3(radius);
+  scene.bbox_max = centre + glm::vec3(radius);
+  scene.surface_count = 1;
+  return scene;
+}
+
 glm::vec3 sampleEquirectCpu(const ImageRGB& envmap, glm::vec3 d, glm::vec3* texel_range) {
   d = glm::normalize(d);
   double u = 0.5 + std::atan2(d.x, -d.z) / (2.0 * std::numbers::pi);
@@ -64,7 +93,17 @@ glm::vec3 sampleEquirectCpu(const ImageRGB& envmap, glm::vec3 d, glm::vec3* texe
   };
   int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   glm::dvec3 a = texel(x0, y0), b = texel(x0 + 1, y0), c = texel(x0, y0 + 1), e = texel(x0 + 1, y0 + 1);
-  if (texel_range) *texel_range = glm::vec3(glm::max(glm::max(a, b), glm::max(c, e)) - glm::min(glm::min(a, b), glm::min(c, e)));
+  if (texel_range) {
+    // The spread over the 4x4 texels around the sample: a lookup position off by a fraction of a
+    // texel may blend the neighbouring cell, so its spread bounds the change too.
+    glm::dvec3 lo(1e30), hi(-1e30);
+    for (int dy = -1; dy <= 2; ++dy)
+      for (int dx = -1; dx <= 2; ++dx) {
+        lo = glm::min(lo, texel(x0 + dx, y0 + dy));
+        hi = glm::max(hi, texel(x0 + dx, y0 + dy));
+      }
+    *texel_range = glm::vec3(hi - lo);
+  }
   glm::dvec3 top = a * (1 - tx) + b * tx, bottom = c * (1 - tx) + e * tx;
   return glm::vec3(top * (1 - ty) + bottom * ty);
 }

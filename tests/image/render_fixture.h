@@ -21,9 +21,12 @@ ImageRGB makeTestEnvmap(int width);
 // normal points to.
 scene::Scene makeQuadScene(const glm::vec3 corners[4], glm::vec3 normal, glm::vec3 base_color, float metallic = 1.0f);
 
+// A UV sphere with exact normals (p - centre)/radius at its vertices.
+scene::Scene makeSphereScene(glm::vec3 centre, float radius, int rings, int segments, glm::vec3 base_color);
+
 // Bilinear envmap lookup along a world direction, u wrapping, v clamping, texel centres at
-// (i+0.5)/W. `texel_range` receives, per channel, max - min of the four texels blended, which
-// bounds how much a sub-texel error in the lookup position can change the result.
+// (i+0.5)/W. `texel_range` receives, per channel, max - min over the 4x4 texels around the
+// sample, which bounds how much a sub-texel error in the lookup position can change the result.
 glm::vec3 sampleEquirectCpu(const ImageRGB& envmap, glm::vec3 direction, glm::vec3* texel_range = nullptr);
 
 }  // namespace isd::test

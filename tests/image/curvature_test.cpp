@@ -1,0 +1,129 @@
+// The curvature buffer and the per-pixel kernel against a closed form: on a mirror sphere of
+// radius rho, n = (p - c)/rho, so dn/dx = (dp/dx)/rho exactly; and the reflection Jacobian is
+// measured independently by differencing the analytically reflected ray r(x, y) of the true
+// sphere over a tiny sub-pixel step. The GPU uses one-pixel differences of a tessellated sphere's
+// G-buffer, so agreement is limited by O(1/radius_px^2) truncation and the tessellation; pixels
+// near the silhouette (grazing, or a neighbourhood off the sphere) are excluded, as the issue asks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "image/render_fixture.h"
+#include "render/camera_setup.h"
+#include "render/renderer.h"
+
+namespace isd::test {
+namespace {
+
+constexpr int kSize = 200;
+
+struct SphereHit {
+  bool hit;
+  glm::dvec3 p, n, r;
+};
+
+SphereHit traceSphere(const render::CameraFrame& frame, double px, double py) {
+  glm::dvec3 ndc(2.0 * px / kSize - 1.0, 1.0 - 2.0 * py / kSize, 0.0);
+  glm::dvec3 d = glm::normalize(glm::dvec3(frame.forward) + ndc.x * glm::dvec3(frame.right_scaled) +
+                                ndc.y * glm::dvec3(frame.up_scaled));
+  glm::dvec3 o(frame.eye);
+  double b = glm::dot(o, d), c = glm::dot(o, o) - 1.0, disc = b * b - c;
+  if (disc <= 0.0) return {false, {}, {}, {}};
+  double t = -b - std::sqrt(disc);
+  glm::dvec3 p = o + t * d, n = glm::normalize(p);
+  return {true, p, n, d - 2.0 * glm::dot(d, n) * n};
+}
+
+// sigma_major, sigma_minor of Sigma = J J^T / 12 from the two reflection differentials.
+glm::dvec2 sigmasFromDifferentials(glm::dvec3 r, glm::dvec3 dr_dx, glm::dvec3 dr_dy) {
+  glm::dvec3 helper = std::abs(r.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  glm::dvec3 t0 = glm::normalize(glm::cross(helper, r)), b0 = glm::cross(r, t0);
+  double jxx = glm::dot(t0, dr_dx), jxy = glm::dot(b0, dr_dx), jyx = glm::dot(t0, dr_dy), jyy = glm::dot(b0, dr_dy);
+  double A = (jxx * jxx + jyx * jyx) / 12.0, B = (jxx * jxy + jyx * jyy) / 12.0, C = (jxy * jxy + jyy * jyy) / 12.0;
+  double root = std::sqrt(0.25 * (A - C) * (A - C) + B * B);
+  return {std::sqrt(0.5 * (A + C) + root), std::sqrt(std::max(0.5 * (A + C) - root, 0.0))};
+}
+
+render::IsdSetup kernelOnlySetup() {
+  // The kernel images do not depend on the table; a zero table of the smallest shape will do.
+  render::IsdSetup setup;
+  setup.table.lmax = 1;
+  setup.table.sigma_count = 2;
+  setup.table.aspect_count = 2;
+  setup.table.log_sigma_min = -8.0f;
+  setup.table.log_sigma_step = 1.0f;
+  setup.table.aspect_min = 0.5f;
+  setup.table.aspect_step = 0.5f;
+  setup.table.directions = {{0, 0, 1, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}};
+  setup.table.weights.assign(2 * 2 * 2 * 3, 0.0f);
+  setup.env = sh::ShCoefficientsRGB(1, sh::Window::kNone);
+  setup.variant = render::IsdVariant::kGeneric;
+  return setup;
+}
+
+TEST(Curvature, MirrorSphereMatchesClosedForm) {
+  scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 192, 384, glm::vec3(1.0f));
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.3f, 0.5f, 4.0f);
+  camera.target = glm::vec3(0.0f);
+  camera.yfov_degrees = 35.0f;
+  render::RenderSettings settings;
+  settings.width = kSize;
+  settings.height = kSize;
+  settings.isd = kernelOnlySetup();
+  render::Renderer renderer(sharedContext(), sphere, makeTestEnvmap(64), settings);
+  render::CameraFrame frame = render::makeCameraFrame(camera, kSize, kSize, 0.01f);
+  render::FrameRequest request;
+  request.method = render::Method::kIsd;
+  renderer.render(frame, request);
+  render::KernelImages kernel = renderer.readKernelImages();
+
+  std::vector<double> sigma_errors, normal_errors;
+  double worst_sigma = 0.0, worst_normal = 0.0;
+  const double h = 1e-3;  // sub-pixel step for the oracle's differences
+  for (int y = 2; y < kSize - 2; ++y)
+    for (int x = 2; x < kSize - 2; ++x) {
+      bool interior = true;
+      for (int dy = -2; dy <= 2 && interior; ++dy)
+        for (int dx = -2; dx <= 2 && interior; ++dx) interior = traceSphere(frame, x + dx + 0.5, y + dy + 0.5).hit;
+      if (!interior) continue;
+      SphereHit centre = traceSphere(frame, x + 0.5, y + 0.5);
+      glm::dvec3 view = glm::normalize(centre.p - glm::dvec3(frame.eye));
+      if (-glm::dot(view, centre.n) < 0.35) continue;  // within ~70 degrees of grazing
+      SphereHit xp = traceSphere(frame, x + 0.5 + h, y + 0.5), xm = traceSphere(frame, x + 0.5 - h, y + 0.5);
+      SphereHit yp = traceSphere(frame, x + 0.5, y + 0.5 + h), ym = traceSphere(frame, x + 0.5, y + 0.5 - h);
+      glm::dvec3 dn_dx = (xp.n - xm.n) / (2 * h);
+      glm::dvec2 expected = sigmasFromDifferentials(centre.r, (xp.r - xm.r) / (2 * h), (yp.r - ym.r) / (2 * h));
+      const float* sigmas = kernel.sigmas.at(x, y);
+      const float* gpu_dn = kernel.normal_dx.at(x, y);
+      double sigma_error = std::max(std::abs(sigmas[0] - expected.x) / expected.x,
+                                    std::abs(sigmas[1] - expected.y) / expected.x);
+      double normal_error = glm::length(glm::dvec3(gpu_dn[0], gpu_dn[1], gpu_dn[2]) - dn_dx) / glm::length(dn_dx);
+      sigma_errors.push_back(sigma_error);
+      normal_errors.push_back(normal_error);
+      worst_sigma = std::max(worst_sigma, sigma_error);
+      worst_normal = std::max(worst_normal, normal_error);
+      const float* r = kernel.reflected.at(x, y);
+      ASSERT_NEAR(r[0], centre.r.x, 2e-3) << x << "," << y;
+      ASSERT_NEAR(r[1], centre.r.y, 2e-3) << x << "," << y;
+      ASSERT_NEAR(r[2], centre.r.z, 2e-3) << x << "," << y;
+    }
+  ASSERT_GT(sigma_errors.size(), 10000u) << "the sphere should cover many interior pixels";
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  RecordProperty("median_sigma_error", std::to_string(median(sigma_errors)));
+  // Measured: see docs/results.md; bounds leave 2-3x margin over the measured values.
+  EXPECT_LT(median(sigma_errors), 0.01) << "median relative sigma error";
+  EXPECT_LT(worst_sigma, 0.05) << "worst relative sigma error";
+  EXPECT_LT(median(normal_errors), 0.01) << "median relative dn/dx error";
+  EXPECT_LT(worst_normal, 0.05) << "worst relative dn/dx error";
+  std::printf("curvature vs closed form: sigma median %.2e worst %.2e; dn/dx median %.2e worst %.2e (%zu px)\n",
+              median(sigma_errors), worst_sigma, median(normal_errors), worst_normal, sigma_errors.size());
+}
+
+}  // namespace
+}  // namespace isd::test
