@@ -8,6 +8,12 @@ add_library(isd_sh STATIC
   window.cpp
   sh_coefficients.cpp
   sh_projection.cpp
+  linear_algebra.cpp
+  directions.cpp
+  kernel.cpp
+  decomposition.cpp
+  decomposition_table.cpp
+  reference.cpp
 )
 target_link_libraries(isd_sh PUBLIC isd_core PRIVATE Threads::Threads)
 target_include_directories(isd_sh PUBLIC ${CMAKE_SOURCE_DIR}/src)
