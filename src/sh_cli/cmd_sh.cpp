@@ -1,0 +1,118 @@
+// `isd sh project|reconstruct|directions`: the command-line face of the SH core.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "app/args.h"
+#include "app/commands.h"
+#include "core/error.h"
+#include "io/envmap_io.h"
+#include "io/image_write.h"
+#include "sh/sh_projection.h"
+#include "sh_cli/coeffs_json.h"
+#include "sh/directions.h"
+#include "sh_cli/direction_generator.h"
+
+namespace isd::app {
+namespace {
+
+constexpr const char* kShUsage =
+    "usage:\n"
+    "  isd sh project --env FILE --lmax L [--window none|hann|lanczos] [--rule fejer|area]\n"
+    "                 [--threads N] --out coeffs.json\n"
+    "      SH coefficients of an equirect EXR/HDR envmap (window default: hann; rule default:\n"
+    "      fejer, exact for band-limited maps; area = texel solid angle).\n"
+    "  isd sh reconstruct --coeffs coeffs.json --width W --height H --out E_L.exr\n"
+    "      the equirect image of the band-limited envmap the coefficients describe.\n"
+    "  isd sh directions --out FILE.inc [--seed S] [--iterations N] [--threads T]\n"
+    "      regenerate the shipped optimised direction sets (src/sh/direction_data.inc).\n";
+
+// Degrees the commands accept: L = 200 already means 40k coefficients per channel and an envmap
+// of at least 401 x 201 texels; the library itself goes to sh::kMaxDegree.
+constexpr int kMaxCommandDegree = 200;
+constexpr int kMaxImageSide = 16384;
+
+int requirePositive(const Args& args, const std::string& flag, int upper) {
+  if (!args.get(flag)) throw Error(ExitCode::kUsage, "--" + flag + " is required");
+  const int value = args.getInt(flag, 0);
+  if (value <= 0 || value > upper)
+    throw Error(ExitCode::kUsage, "--" + flag + " must be in [1, " + std::to_string(upper) + "]");
+  return value;
+}
+
+std::string requireString(const Args& args, const std::string& flag) {
+  const auto value = args.get(flag);
+  if (!value || value->empty()) throw Error(ExitCode::kUsage, "--" + flag + " is required");
+  return *value;
+}
+
+int runProject(const Words& words) {
+  const Args args(words, {"env", "lmax", "window", "rule", "threads", "out"});
+  const std::string env_path = requireString(args, "env");
+  const std::string out_path = requireString(args, "out");
+  if (!args.get("lmax")) throw Error(ExitCode::kUsage, "--lmax is required");
+  const int lmax = args.getInt("lmax", 0);
+  if (lmax < 0 || lmax > kMaxCommandDegree)
+    throw Error(ExitCode::kUsage, "--lmax must be in [0, " + std::to_string(kMaxCommandDegree) + "]");
+  const sh::Window window = sh::parseWindow(args.getString("window", sh::windowName(sh::kDefaultWindow)));
+  const std::string rule_name = args.getString("rule", "fejer");
+  if (rule_name != "fejer" && rule_name != "area")
+    throw Error(ExitCode::kUsage, "--rule must be fejer or area, not '" + rule_name + "'");
+  const int threads = args.getInt("threads", 0);
+  if (threads < 0 || threads > 64) throw Error(ExitCode::kUsage, "--threads must be in [0, 64]");
+
+  const ImageRGB envmap = io::loadEnvmap(env_path);
+  if (envmap.width < 2 * lmax + 1 || envmap.height < 2 * lmax + 1)
+    std::fprintf(stderr, "isd sh project: warning: %dx%d is below 2L+1 = %d texels per side; "
+                 "high bands alias\n", envmap.width, envmap.height, 2 * lmax + 1);
+  const auto start = std::chrono::steady_clock::now();
+  const sh::ShCoefficientsRGB raw = sh::projectEquirect(
+      envmap, lmax, rule_name == "area" ? sh::RowQuadrature::kArea : sh::RowQuadrature::kFejer, threads);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sh_cli::writeCoefficientsFile(out_path, sh::applyWindow(raw, window));
+  std::printf("projected %s (%dx%d) to L = %d (%d coefficients, window %s, rule %s) in %.3f s -> %s\n",
+              env_path.c_str(), envmap.width, envmap.height, lmax, sh::shCount(lmax), sh::windowName(window),
+              rule_name.c_str(), seconds, out_path.c_str());
+  return 0;
+}
+
+int runReconstruct(const Words& words) {
+  const Args args(words, {"coeffs", "width", "height", "out"});
+  const std::string coeffs_path = requireString(args, "coeffs");
+  const std::string out_path = requireString(args, "out");
+  const int width = requirePositive(args, "width", kMaxImageSide);
+  const int height = requirePositive(args, "height", kMaxImageSide);
+  const sh::ShCoefficientsRGB coefficients = sh_cli::readCoefficientsFile(coeffs_path);
+  io::writeExr(out_path, sh::reconstructEquirect(coefficients, width, height));
+  std::printf("reconstructed L = %d (window %s) to %dx%d -> %s\n", coefficients.lmax,
+              sh::windowName(coefficients.window), width, height, out_path.c_str());
+  return 0;
+}
+
+int runDirections(const Words& words) {
+  const Args args(words, {"seed", "iterations", "threads", "out"});
+  const std::string out_path = requireString(args, "out");
+  const int seed = args.getInt("seed", static_cast<int>(sh::kShippedDirectionSeed));
+  const int iterations = args.getInt("iterations", sh::kShippedPolishIterations);
+  const int threads = args.getInt("threads", 2);
+  if (seed < 0 || iterations < 0 || threads < 1 || threads > 64)
+    throw Error(ExitCode::kUsage, "--seed and --iterations must be >= 0, --threads in [1, 64]");
+  sh_cli::writeDirectionData(out_path, static_cast<uint64_t>(seed), iterations, threads);
+  return 0;
+}
+
+}  // namespace
+
+int runSh(const Words& words) {
+  if (words.empty() || words[0] == "--help" || words[0] == "-h") {
+    std::fputs(kShUsage, words.empty() ? stderr : stdout);
+    return words.empty() ? static_cast<int>(ExitCode::kUsage) : 0;
+  }
+  const Words rest(words.begin() + 1, words.end());
+  if (words[0] == "project") return runProject(rest);
+  if (words[0] == "reconstruct") return runReconstruct(rest);
+  if (words[0] == "directions") return runDirections(rest);
+  throw Error(ExitCode::kUsage, "unknown sh subcommand '" + words[0] + "'\n" + kShUsage);
+}
+
+}  // namespace isd::app
