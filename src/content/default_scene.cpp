@@ -10,22 +10,23 @@ namespace {
 
 constexpr float kFloorHeight = -1.0f;
 
-// Tiny spheres: a row across the front of the floor plus a few floating in front of the sky,
-// radii 0.02-0.05 (3-8 pixels across at 640x480 from the default camera).
+// Tiny spheres: a row across the front of the floor plus a few floating higher up, radii
+// 0.008-0.027: 2-6 pixels across at 640x480 from the default camera, where a sphere's normal
+// turns by 30-90 degrees per pixel.
 void addTinySpheres(GltfAssembler& scene, int mesh_per_material[4]) {
   constexpr int kRowCount = 24;
   for (int i = 0; i < kRowCount; ++i) {
     const float t = static_cast<float>(i) / (kRowCount - 1);  // 0..1 left to right
     const float x = -1.9f + 3.8f * t;
     const float z = 1.9f - 0.35f * (2.0f * t - 1.0f) * (2.0f * t - 1.0f);
-    const float radius = 0.02f + 0.03f * std::fmod(0.618f * static_cast<float>(i), 1.0f);
+    const float radius = 0.008f + 0.012f * std::fmod(0.618f * static_cast<float>(i), 1.0f);
     scene.addNode("tiny_sphere_" + std::to_string(i), mesh_per_material[i % 4],
                   glm::vec3(x, kFloorHeight + radius + 0.03f, z), glm::quat(1, 0, 0, 0),
                   glm::vec3(radius));
   }
   for (int i = 0; i < kDefaultTinySphereCount - kRowCount; ++i) {
     const float t = static_cast<float>(i);
-    const float radius = 0.03f + 0.004f * t;
+    const float radius = 0.012f + 0.003f * t;
     scene.addNode("floating_sphere_" + std::to_string(i), mesh_per_material[(i + 1) % 4],
                   glm::vec3(0.3f + 0.4f * t, 0.55f + 0.12f * std::sin(1.7f * t), -0.4f - 0.1f * t),
                   glm::quat(1, 0, 0, 0), glm::vec3(radius));

@@ -1,6 +1,8 @@
 // Loading equirectangular (lat-long) HDR environment maps: OpenEXR (every compression OpenEXR
-// reads, DWAB included; half/float/uint channels; R,G,B or Y-only as grey) and Radiance .hdr
-// (RGBE, flat or RLE). The format is chosen from the file's first bytes, not its extension.
+// reads, DWAB included; half/float/uint channels; R,G,B, or Y-only as grey: luminance/chroma
+// files are read as their Y; the first part of a multi-part file) and Radiance .hdr (32-bit RGBE,
+// flat or new-style RLE scanlines, "-Y H +X W" layout). The format is chosen from the file's first
+// bytes, not its extension.
 //
 // On load, negative and non-finite components are set to 0 (docs/conventions.md); the number of
 // texels that had at least one such component is reported.
@@ -27,7 +29,8 @@ namespace isd::io {
 // (16k x 8k); 2^27 texels is a 16384 x 8192 map (1.5 GiB as float RGB), the most we allocate.
 constexpr int kMaxEnvmapSide = 16384;
 constexpr uint64_t kMaxEnvmapTexels = uint64_t{1} << 27;
-// Compressed files are never larger than ~4x their float RGB texels; this bounds the file read.
+// The file read is bounded too: the largest allowed map stored uncompressed as float RGB is
+// 1.5 GiB, so a bigger file cannot hold a map within the limits.
 constexpr uint64_t kMaxEnvmapFileBytes = uint64_t{2} << 30;
 
 struct EnvLoadReport {

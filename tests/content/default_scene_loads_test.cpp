@@ -1,6 +1,8 @@
 // The default scene GLB goes through the real glTF loader and comes out as described in
 // content/default_scene.h: every surface a mirror, the expected triangle count, the camera, and
 // everything inside [-3, 3]^3.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "content/default_scene.h"
@@ -41,20 +43,35 @@ TEST(DefaultSceneLoads, ThroughTheGltfLoader) {
   EXPECT_GT(camera.eye.y, 0.0f);
   EXPECT_GT(camera.up.y, 0.9f);
 
-  // Sphere radii span a factor of at least 20 (large 1.0, tiny 0.02-0.05): check via the spread
-  // of surface extents.
+  // Spheres (surfaces whose extents are equal on all three axes) range from one large to many
+  // tiny ones a few pixels across at 640x480 through the scene's own camera.
   std::vector<glm::vec3> low(scene.surface_count + 1, glm::vec3(1e9f)), high(scene.surface_count + 1, glm::vec3(-1e9f));
   for (const auto& vertex : scene.vertices) {
     low[vertex.surface_id] = glm::min(low[vertex.surface_id], vertex.position);
     high[vertex.surface_id] = glm::max(high[vertex.surface_id], vertex.position);
   }
-  float smallest = 1e9f, largest = 0.0f;
+  float largest_radius = 0.0f, smallest_pixels = 1e9f, largest_tiny_pixels = 0.0f;
+  int spheres = 0, tiny_spheres = 0;
+  const float pixel_angle = 2.0f * std::tan(glm::radians(camera.yfov_degrees) / 2) / 480.0f;
   for (uint32_t id = 1; id <= scene.surface_count; ++id) {
-    const float size = high[id].y - low[id].y;
-    smallest = std::min(smallest, size);
-    largest = std::max(largest, size);
+    const glm::vec3 extent = high[id] - low[id];
+    if (std::abs(extent.x - extent.y) > 0.01f * extent.y || std::abs(extent.z - extent.y) > 0.01f * extent.y) continue;
+    ++spheres;
+    const float radius = extent.y / 2;
+    const glm::vec3 centre = (low[id] + high[id]) / 2.0f;
+    const float diameter_pixels = 2 * radius / (glm::length(centre - camera.eye) * pixel_angle);
+    largest_radius = std::max(largest_radius, radius);
+    smallest_pixels = std::min(smallest_pixels, diameter_pixels);
+    if (diameter_pixels < 8.0f) {
+      ++tiny_spheres;
+      largest_tiny_pixels = std::max(largest_tiny_pixels, diameter_pixels);
+    }
   }
-  EXPECT_GT(largest / smallest, 20.0f);
+  EXPECT_EQ(spheres, 1 + 3 + isd::content::kDefaultTinySphereCount);
+  EXPECT_NEAR(largest_radius, 1.0f, 1e-3f);
+  EXPECT_EQ(tiny_spheres, isd::content::kDefaultTinySphereCount);
+  EXPECT_GT(smallest_pixels, 1.5f);  // still covers a pixel centre or two
+  EXPECT_LT(largest_tiny_pixels, 7.0f);
 }
 
 }  // namespace
