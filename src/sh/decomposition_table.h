@@ -1,7 +1,8 @@
 // Tabulated decompositions Lambda(sigma_major, aspect) for one degree L (docs/math.md "Table").
 //
 // Grid: sigma_major log-spaced over [sigma_min, sigma_max] (sigma_count columns), aspect =
-// sigma_minor/sigma_major linear over [aspect_min, 1] (aspect_count rows). lambda is linear in the
+// sigma_minor/sigma_major log-spaced over [aspect_min, 1] (aspect_count rows; row aspect_count-1 is
+// aspect 1, the isotropic kernel). lambda is linear in the
 // kernel coefficients, so bilinear interpolation of the weights is exactly a blend of tabulated
 // kernels. Lookup rules:
 //  - sigma_major above sigma_max or aspect outside [aspect_min, 1]: clamped to the grid.
@@ -30,7 +31,7 @@ namespace isd::sh {
 
 struct DecompositionTableParams {
   int lmax = 15;
-  int sigma_count = 32;
+  int sigma_count = 64;
   int aspect_count = 16;
   double sigma_min = 0.005;                  // radians (0.29 degrees)
   double sigma_max = 1.6;                    // radians (92 degrees, past a hemisphere's half-width)

@@ -68,11 +68,15 @@ std::array<double, 3> bruteForceIntegral(const KernelShape& shape, const Rotatio
       total += k;
       const Vec3 s = rotation.apply(local);
       evaluator.evaluate(s.x, s.y, s.z, basis.data());
-      for (int c = 0; c < 3; ++c) {
-        double value = 0.0;
-        for (int b = 0; b < evaluator.count(); ++b) value += env.rgb[b][c] * basis[b];
-        weighted[c] += k * value;
+      double r = 0.0, g = 0.0, b = 0.0;
+      for (int i = 0; i < evaluator.count(); ++i) {
+        r += env.rgb[i][0] * basis[i];
+        g += env.rgb[i][1] * basis[i];
+        b += env.rgb[i][2] * basis[i];
       }
+      weighted[0] += k * r;
+      weighted[1] += k * g;
+      weighted[2] += k * b;
     }
   }
   return {weighted[0] / total, weighted[1] / total, weighted[2] / total};

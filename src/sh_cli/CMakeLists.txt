@@ -5,6 +5,7 @@ add_library(isd_sh_cli STATIC
   cmd_sh.cpp
   coeffs_json.cpp
   direction_generator.cpp
+  table_cache.cpp
   cmd_stress.cpp
   stress_report.cpp
   stress_sh_accuracy.cpp

@@ -42,7 +42,7 @@ sh::ShCoefficientsRGB coefficientsFromJson(const std::string& text, const std::s
   json document;
   try {
     document = json::parse(text);  // rejects NaN/Infinity literals: they are not JSON
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // parse errors, and numbers beyond double range
     bad(source, std::string("not valid JSON (") + error.what() + ")");
   }
   if (!document.is_object()) bad(source, "top level is not a JSON object");
