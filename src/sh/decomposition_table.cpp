@@ -73,7 +73,7 @@ double DecompositionTable::gridSigma(int i) const {
 }
 
 double DecompositionTable::gridAspect(int j) const {
-  return std::exp(std::log(params.aspect_min) * (1.0 - static_cast<double>(j) / (params.aspect_count - 1)));
+  return params.aspect_min + (1.0 - params.aspect_min) * j / (params.aspect_count - 1);
 }
 
 std::vector<float> DecompositionTable::gpuWeights() const { return std::vector<float>(weights.begin(), weights.end()); }
@@ -99,7 +99,8 @@ ZonalWeights DecompositionTable::lookup(double sigma_major, double aspect) const
     for (size_t i = 0; i < per_cell; ++i) result.w[i] += factor * src[i];
   };
   // Aspect row position.
-  const double a = std::clamp(1.0 - std::log(aspect) / std::log(params.aspect_min), 0.0, 1.0) * (params.aspect_count - 1);
+  const double a = std::clamp((aspect - params.aspect_min) / (1.0 - params.aspect_min), 0.0, 1.0) *
+                   (params.aspect_count - 1);
   const int j0 = std::min(static_cast<int>(a), params.aspect_count - 2);
   const double ta = a - j0;
   auto column = [&](int i, double factor) {

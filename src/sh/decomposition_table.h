@@ -1,8 +1,9 @@
 // Tabulated decompositions Lambda(sigma_major, aspect) for one degree L (docs/math.md "Table").
 //
 // Grid: sigma_major log-spaced over [sigma_min, sigma_max] (sigma_count columns), aspect =
-// sigma_minor/sigma_major log-spaced over [aspect_min, 1] (aspect_count rows; row aspect_count-1 is
-// aspect 1, the isotropic kernel). lambda is linear in the
+// sigma_minor/sigma_major linear over [aspect_min, 1] (aspect_count rows; the last row is aspect 1,
+// the isotropic kernel; a log-spaced aspect axis was measured and gained only 0.24% -> 0.17%
+// worst interpolation error at L = 15, not worth a second convention). lambda is linear in the
 // kernel coefficients, so bilinear interpolation of the weights is exactly a blend of tabulated
 // kernels. Lookup rules:
 //  - sigma_major above sigma_max or aspect outside [aspect_min, 1]: clamped to the grid.
@@ -13,6 +14,8 @@
 // GPU layout (weights as float, what the ISD pass uploads):
 //   cell(i_sigma, i_aspect) = i_aspect * sigma_count + i_sigma; the delta kernel is cell
 //   sigma_count * aspect_count (one extra cell at the end);
+//   i_sigma position  = (ln sigma_major - ln sigma_min) / (ln sigma_max - ln sigma_min) * (sigma_count-1)
+//   i_aspect position = (aspect - aspect_min) / (1 - aspect_min) * (aspect_count - 1)
 //   weight(cell, l, m) = gpu_weights[(cell * (L+1) + l) * (2L+1) + m] = pi_l lambda_l^m
 //   for the direction d_m of DecompositionTable::directions (2L+1 of them, canonical frame);
 //   no window folded in (the window is in the environment coefficients);
