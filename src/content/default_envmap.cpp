@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -32,9 +33,10 @@ constexpr Window kWindows[] = {
 };
 constexpr float kMullionDegrees = 0.8f;  // dark bars splitting each window into 2 x 2 panes
 
-float wrapDegrees(float angle) {
-  angle = std::fmod(angle + 180.0f, 360.0f);
-  return (angle < 0.0f ? angle + 360.0f : angle) - 180.0f;
+// Both angles are in [-180, 180], so one wrap brings the difference back into that range.
+float azimuthDifference(float a, float b) {
+  const float difference = a - b;
+  return difference > 180.0f ? difference - 360.0f : (difference < -180.0f ? difference + 360.0f : difference);
 }
 
 glm::vec3 skyAndGround(float elevation_degrees) {
@@ -57,13 +59,15 @@ glm::vec3 defaultSunDirection() {
           -std::cos(elevation) * std::cos(azimuth)};
 }
 
-glm::vec3 defaultEnvironmentRadiance(const glm::vec3& direction) {
-  const float elevation = glm::degrees(std::asin(glm::clamp(direction.y, -1.0f, 1.0f)));
-  const float azimuth = glm::degrees(std::atan2(direction.x, -direction.z));
+namespace {
 
-  if (glm::dot(direction, defaultSunDirection()) >=
-      std::cos(glm::radians(kDefaultSunAngularRadiusDegrees)))
-    return kDefaultSunRadiance * glm::vec3(1.0f, 0.96f, 0.9f);
+// The radiance for a unit direction whose elevation and conventions azimuth are already known
+// (the map generator has them per row and column, which saves the inverse trig per sample).
+glm::vec3 radianceAt(float elevation, float azimuth, const glm::vec3& direction) {
+  // Computed once: this runs for millions of samples.
+  static const glm::vec3 sun_direction = defaultSunDirection();
+  static const float sun_cosine = std::cos(glm::radians(kDefaultSunAngularRadiusDegrees));
+  if (glm::dot(direction, sun_direction) >= sun_cosine) return kDefaultSunRadiance * glm::vec3(1.0f, 0.96f, 0.9f);
 
   if (elevation >= 0.0f && elevation < kCheckerTopDegrees) {
     const int column = static_cast<int>(std::floor((azimuth + 180.0f) / 360.0f * kCheckerColumns));
@@ -72,10 +76,9 @@ glm::vec3 defaultEnvironmentRadiance(const glm::vec3& direction) {
   }
 
   for (const Window& window : kWindows) {
-    const float across = wrapDegrees(azimuth - window.azimuth_degrees);
-    if (std::abs(across) > window.width_degrees / 2 || elevation < window.bottom_degrees ||
-        elevation > window.top_degrees)
-      continue;
+    if (elevation < window.bottom_degrees || elevation > window.top_degrees) continue;
+    const float across = azimuthDifference(azimuth, window.azimuth_degrees);
+    if (std::abs(across) > window.width_degrees / 2) continue;
     const float middle = (window.bottom_degrees + window.top_degrees) / 2;
     const bool mullion = std::abs(across) < kMullionDegrees / 2 ||
                          std::abs(elevation - middle) < kMullionDegrees / 2;
@@ -89,6 +92,14 @@ glm::vec3 defaultEnvironmentRadiance(const glm::vec3& direction) {
   return skyAndGround(elevation);
 }
 
+}  // namespace
+
+glm::vec3 defaultEnvironmentRadiance(const glm::vec3& direction) {
+  const float elevation = glm::degrees(std::asin(glm::clamp(direction.y, -1.0f, 1.0f)));
+  const float azimuth = glm::degrees(std::atan2(direction.x, -direction.z));
+  return radianceAt(elevation, azimuth, direction);
+}
+
 ImageRGB makeDefaultEnvmap(int width) {
   if (width < 16 || width > 16384 || width % 2 != 0)
     throw Error(ExitCode::kUsage, "default envmap width must be even and in [16, 16384], got " +
@@ -97,19 +108,30 @@ ImageRGB makeDefaultEnvmap(int width) {
   // 3 x 3 samples per texel box-filter the sharp edges (sun rim, checks), so the map is the
   // average radiance over each texel rather than a point sample of it.
   constexpr int kSamples = 3;
+  // Sample rows and columns are shared by whole rows/columns of texels: their angles and sines
+  // are computed once. Conventions: theta = pi v from +Y; atan2(d.x, -d.z) = phi = 2 pi (u - 0.5).
+  struct Angle {
+    float degrees, sine, cosine;
+  };
+  auto angles = [](int count, float start, float span) {
+    std::vector<Angle> out(static_cast<size_t>(count) * kSamples);
+    for (size_t k = 0; k < out.size(); ++k) {
+      const float radians = start + span * (static_cast<float>(k) + 0.5f) / static_cast<float>(out.size());
+      out[k] = {glm::degrees(radians), std::sin(radians), std::cos(radians)};
+    }
+    return out;
+  };
+  const std::vector<Angle> thetas = angles(image.height, 0.0f, kPi);
+  const std::vector<Angle> phis = angles(image.width, -kPi, 2.0f * kPi);
   for (int j = 0; j < image.height; ++j) {
     for (int i = 0; i < image.width; ++i) {
       glm::vec3 sum(0.0f);
       for (int sy = 0; sy < kSamples; ++sy) {
+        const Angle& theta = thetas[static_cast<size_t>(j) * kSamples + sy];
         for (int sx = 0; sx < kSamples; ++sx) {
-          const float u = (static_cast<float>(i) + (sx + 0.5f) / kSamples) / static_cast<float>(image.width);
-          const float v = (static_cast<float>(j) + (sy + 0.5f) / kSamples) / static_cast<float>(image.height);
-          // Conventions: theta = pi v from +Y, atan2(d.x, -d.z) = 2 pi (u - 0.5).
-          const float theta = kPi * v;
-          const float phi = 2.0f * kPi * (u - 0.5f);
-          const glm::vec3 direction(std::sin(theta) * std::sin(phi), std::cos(theta),
-                                    -std::sin(theta) * std::cos(phi));
-          sum += defaultEnvironmentRadiance(direction);
+          const Angle& phi = phis[static_cast<size_t>(i) * kSamples + sx];
+          const glm::vec3 direction(theta.sine * phi.sine, theta.cosine, -theta.sine * phi.cosine);
+          sum += radianceAt(90.0f - theta.degrees, phi.degrees, direction);
         }
       }
       const glm::vec3 texel = sum / static_cast<float>(kSamples * kSamples);
