@@ -4,6 +4,8 @@
 #include <cstring>
 #include <limits>
 
+#include <sys/stat.h>
+
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -196,6 +198,13 @@ TEST(EnvmapIoBadInput, DirectoryInsteadOfFile) {
   TempDir dir;
   std::filesystem::create_directory(dir / "folder.hdr");
   ISD_EXPECT_ERROR(loadEnvmap(dir / "folder.hdr"), ExitCode::kFileAccess, "folder.hdr");
+}
+
+TEST(EnvmapIoBadInput, SpecialFileIsRefusedWithoutBlocking) {
+  TempDir dir;
+  // Opening a FIFO for reading would block until a writer appears: it must be refused first.
+  ASSERT_EQ(::mkfifo((dir / "pipe.hdr").c_str(), 0600), 0);
+  ISD_EXPECT_ERROR(loadEnvmap(dir / "pipe.hdr"), ExitCode::kFileAccess, "pipe.hdr");
 }
 
 TEST(EnvmapIoBadInput, UnreadableFile) {

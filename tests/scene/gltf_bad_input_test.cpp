@@ -4,6 +4,8 @@
 #include <limits>
 #include <random>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "io/expect_error.h"
@@ -30,6 +32,18 @@ TEST(GltfBadInput, MissingFileOrDirectory) {
   ISD_EXPECT_ERROR(loadGltfFile(dir / "absent.gltf"), ExitCode::kFileAccess, "absent.gltf");
   std::filesystem::create_directory(dir / "folder.glb");
   ISD_EXPECT_ERROR(loadGltfFile(dir / "folder.glb"), ExitCode::kFileAccess, "folder.glb");
+}
+
+TEST(GltfBadInput, SpecialFileIsRefusedWithoutBlocking) {
+  TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "pipe.glb").c_str(), 0600), 0);
+  ISD_EXPECT_ERROR(loadGltfFile(dir / "pipe.glb"), ExitCode::kFileAccess, "pipe.glb");
+  // A buffer URI naming a FIFO inside the folder is refused too (tinygltf would block on it).
+  ASSERT_EQ(::mkfifo((dir / "pipe.bin").c_str(), 0600), 0);
+  const GltfFixture fixture = validTriangle();
+  GltfFixture::writeText(dir / "scene.gltf",
+                         fixture.withBuffer({{"byteLength", fixture.bin.size()}, {"uri", "pipe.bin"}}).dump());
+  ISD_EXPECT_ERROR(loadGltfFile(dir / "scene.gltf"), ExitCode::kFileAccess, "pipe.bin");
 }
 
 TEST(GltfBadInput, UnreadableFile) {
