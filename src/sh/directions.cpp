@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <string>
 
@@ -76,7 +78,14 @@ std::vector<Vec3> directionSet(int lmax) {
   if (lmax < 0 || lmax > kMaxDirectionDegree)
     throw isd::Error(isd::ExitCode::kUsage, "direction set degree " + std::to_string(lmax) + " outside [0, " +
                                                 std::to_string(kMaxDirectionDegree) + "]");
-  return buildDirectionSet(lmax, kShippedDirectionSeed, kShippedPolishIterations);
+  // Built sets are remembered for the process: a table build and its cache check both ask.
+  static std::mutex mutex;
+  static std::map<int, std::vector<Vec3>> built;
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = built.find(lmax);
+  if (it == built.end())
+    it = built.emplace(lmax, buildDirectionSet(lmax, kShippedDirectionSeed, kShippedPolishIterations)).first;
+  return it->second;
 }
 
 std::vector<Vec3> buildNestedDirections(int lmax, uint64_t seed, const DirectionBuildOptions& options) {

@@ -112,7 +112,10 @@ KernelCoefficients kernelShCoefficients(const KernelShape& shape, int lmax, doub
   KernelCoefficients result;
   result.shape = shape;
   result.lmax = lmax;
-  KernelQuadratureSize size = kernelQuadratureSize(shape, lmax);
+  // Start at half the rule-of-thumb size (bg 4.1), which already agrees with the full size to
+  // ~1e-12 in practice; the doubling loop returns the finer of the last two sizes compared.
+  const KernelQuadratureSize heuristic = kernelQuadratureSize(shape, lmax);
+  KernelQuadratureSize size{std::max(8, heuristic.theta_nodes / 2), std::max(8, 2 * (heuristic.phi_nodes / 4))};
   std::vector<double> coarse = rawCoefficients(shape, lmax, size, full);
   for (int doubling = 0; doubling < 4; ++doubling) {
     const KernelQuadratureSize finer{2 * size.theta_nodes, 2 * size.phi_nodes};
