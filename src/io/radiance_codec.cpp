@@ -42,7 +42,7 @@ class ByteReader {
     if (position_ >= bytes_.size()) badHdr(source_, "the pixel data is truncated");
     return bytes_[position_++];
   }
-  bool startsWith4(uint8_t a, uint8_t b) const {
+  bool nextTwoBytesAre(uint8_t a, uint8_t b) const {  // and 4 bytes remain (an RLE marker)
     return bytes_.size() - position_ >= 4 && bytes_[position_] == a && bytes_[position_ + 1] == b;
   }
   uint8_t peek(size_t offset) const { return bytes_[position_ + offset]; }
@@ -106,7 +106,7 @@ void readHeader(ByteReader& reader, const std::string& source) {
 void readScanline(ByteReader& reader, int width, std::vector<uint8_t>& rgbe,
                   const std::string& source, int row) {
   auto corrupt = [&]() { badHdr(source, "corrupt run-length data in row " + std::to_string(row)); };
-  const bool run_length_encoded = width >= 8 && width < 32768 && reader.startsWith4(2, 2) &&
+  const bool run_length_encoded = width >= 8 && width < 32768 && reader.nextTwoBytesAre(2, 2) &&
                                   (reader.peek(2) & 0x80) == 0;
   if (!run_length_encoded) {
     for (size_t i = 0; i < rgbe.size(); ++i) rgbe[i] = reader.byte();
