@@ -34,6 +34,31 @@ vec3 envAt(vec3 world_direction) {
   return sum;
 }
 
+// The four table cells around a pixel's kernel shape and their bilinear weights.
+struct Cells {
+  int c00, c10, c01, c11;
+  float w00, w10, w01, w11;
+};
+
+// One direction's contribution sum_l weight(l, m) E_l(R d_m); the band loop is unrolled by 4 for
+// llvmpipe's loop limiter (see isd_env_bands.glsl).
+float cellWeight(Cells cells, int offset) {
+  return cells.w00 * weights[cells.c00 + offset] + cells.w10 * weights[cells.c10 + offset] +
+         cells.w01 * weights[cells.c01 + offset] + cells.w11 * weights[cells.c11 + offset];
+}
+
+vec3 directionTerm(int m, int direction_count, mat3 frame, Cells cells) {
+  envBands(toShFrame(frame * directions[m].xyz));
+  vec3 sum = vec3(0.0);
+  for (int l = 0; l <= kLmax; l += 4) {
+    sum += cellWeight(cells, l * direction_count + m) * bands[l];
+    if (l + 1 <= kLmax) sum += cellWeight(cells, (l + 1) * direction_count + m) * bands[l + 1];
+    if (l + 2 <= kLmax) sum += cellWeight(cells, (l + 2) * direction_count + m) * bands[l + 2];
+    if (l + 3 <= kLmax) sum += cellWeight(cells, (l + 3) * direction_count + m) * bands[l + 3];
+  }
+  return sum;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(pixel, p.size.xy))) return;
@@ -58,7 +83,7 @@ void main() {
   float aspect_position = (aspect - p.range.z) / p.range.w;
   int i0 = min(int(sigma_position), sigma_count - 2), j0 = min(int(aspect_position), aspect_count - 2);
   float fi = sigma_position - float(i0), fj = aspect_position - float(j0);
-  int band_stride = direction_count, cell_stride = (kLmax + 1) * direction_count;
+  int cell_stride = (kLmax + 1) * direction_count;
   int cell00 = (j0 * sigma_count + i0) * cell_stride;
   int cell10 = cell00 + cell_stride;
   int cell01 = cell00 + sigma_count * cell_stride;
@@ -67,15 +92,8 @@ void main() {
 
   vec3 t = major.xyz;
   mat3 frame = mat3(t, cross(r, t), r);
+  Cells cells = Cells(cell00, cell10, cell01, cell11, w00, w10, w01, w11);
   vec3 sum = vec3(0.0);
-  for (int m = 0; m < direction_count; ++m) {
-    envBands(toShFrame(frame * directions[m].xyz));
-    for (int l = 0; l <= kLmax; ++l) {
-      int offset = l * band_stride + m;
-      float weight = w00 * weights[cell00 + offset] + w10 * weights[cell10 + offset] +
-                     w01 * weights[cell01 + offset] + w11 * weights[cell11 + offset];
-      sum += weight * bands[l];
-    }
-  }
+  for (int m = 0; m < direction_count; ++m) sum += directionTerm(m, direction_count, frame, cells);
   imageStore(out_color, pixel, vec4(albedo * sum, 1.0));
 }

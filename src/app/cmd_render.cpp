@@ -1,12 +1,16 @@
-// `isd render`: load a scene and an envmap (or the built-in defaults), pick a camera, render one
-// frame headless and write linear EXR and/or tonemapped PNG atomically.
+// `isd render`: load a scene and an envmap (or the built-in defaults), pick a camera, render
+// headless with one method and write linear EXR and/or tonemapped PNG atomically.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
 #include "app/args.h"
+#include "render/band_limited_env.h"
 #include "app/commands.h"
+#include "render/isd_shader_source.h"
+#include "render/isd_table.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -29,7 +33,19 @@ constexpr const char* kRenderHelp =
     "  --eye x,y,z --target x,y,z   explicit pinhole camera (up +Y)\n"
     "  --fov DEG                    vertical field of view (default: the camera's, or 45)\n"
     "  --exposure E                 tonemap exposure for the PNG (default 1)\n"
-    "  --method none                shading method (none: plain envmap lookup at the reflected ray)\n"
+    "  --method none|ssaa|isd       none: one envmap lookup at the reflected ray per pixel;\n"
+    "                               ssaa: N x N sub-pixel samples, box filter (see --ssaa);\n"
+    "                               isd: the reflection integrated over the pixel's footprint (default)\n"
+    "  --ssaa N                     samples per axis for --method ssaa (1..32, default 4; 16 is the reference)\n"
+    "  --env-mode sh|full           sh: every method sees the windowed band-limited E_L (default);\n"
+    "                               full: the original envmap, bilinear (none and ssaa only)\n"
+    "  --lmax L                     SH degree of E_L (1..40, default 15)\n"
+    "  --window hann|lanczos|none   window applied to the SH coefficients (default hann)\n"
+    "  --isd-variant auto|generated|generic  generated: constants baked into a run-time compiled\n"
+    "                               shader (fast on lavapipe, L <= 30); generic: loops over buffers;\n"
+    "                               auto (default): generated up to L = 30, generic above\n"
+    "  --aov DIR                    (isd) also write the curvature buffer and kernel widths as EXR\n"
+    "  --frames N                   render N frames and report the median time (default 1)\n"
     "  --mirror all|metallic        all: every surface a mirror tinted by base colour (default);\n"
     "                               metallic: metallic >= 0.5 mirrors, the rest diffuse\n"
     "  --device NAME                pick the Vulkan device whose name contains NAME\n"
@@ -39,12 +55,52 @@ double msSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+render::FrameRequest parseMethod(const Args& args) {
+  const std::string method = args.getString("method", "isd");
+  render::FrameRequest request;
+  if (method == "none") {
+    request.method = render::Method::kNone;
+  } else if (method == "isd") {
+    request.method = render::Method::kIsd;
+  } else if (method == "ssaa") {
+    request.method = render::Method::kSsaa;
+    request.ssaa = args.getInt("ssaa", 4);
+    if (request.ssaa < 1 || request.ssaa > render::kMaxSsaa)
+      throw Error(ExitCode::kUsage, "--ssaa must be in 1.." + std::to_string(render::kMaxSsaa));
+  } else {
+    throw Error(ExitCode::kUsage, "--method '" + method + "' is not known (available: none, ssaa, isd)");
+  }
+  if (args.has("ssaa") && request.method != render::Method::kSsaa)
+    throw Error(ExitCode::kUsage, "--ssaa goes with --method ssaa");
+  return request;
+}
+
+const char* methodName(render::Method method) {
+  switch (method) {
+    case render::Method::kNone: return "none";
+    case render::Method::kSsaa: return "ssaa";
+    case render::Method::kIsd: return "isd";
+  }
+  return "?";
+}
+
+void writeAovs(const std::filesystem::path& dir, const render::KernelImages& kernel) {
+  io::writeExr(dir / "sigmas.exr", kernel.sigmas);
+  io::writeExr(dir / "normal_dx.exr", kernel.normal_dx);
+  io::writeExr(dir / "normal_dy.exr", kernel.normal_dy);
+  io::writeExr(dir / "reflected.exr", kernel.reflected);
+  io::writeExr(dir / "major_axis.exr", kernel.major_axis);
+  std::printf("wrote AOVs to %s: sigmas.exr (R sigma_major, G sigma_minor, B anisotropy, radians), "
+              "normal_dx.exr, normal_dy.exr, reflected.exr, major_axis.exr\n",
+              dir.string().c_str());
+}
+
 }  // namespace
 
 int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
-             "method", "mirror", "device"},
+             "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);
@@ -57,11 +113,30 @@ int runRender(const Words& words) {
                                       std::to_string(height) + ")");
   const double exposure = args.getDouble("exposure", 1.0);
   if (!(exposure > 0.0)) throw Error(ExitCode::kUsage, "--exposure must be positive");
-  const std::string method = args.getString("method", "none");
-  if (method != "none") throw Error(ExitCode::kUsage, "--method '" + method + "' is not known (available: none)");
+  const render::FrameRequest request = parseMethod(args);
+  const std::string env_mode = args.getString("env-mode", "sh");
+  if (env_mode != "sh" && env_mode != "full")
+    throw Error(ExitCode::kUsage, "--env-mode must be 'sh' or 'full' (got '" + env_mode + "')");
+  if (env_mode == "full" && request.method == render::Method::kIsd)
+    throw Error(ExitCode::kUsage, "--method isd integrates the SH envmap: use --env-mode sh");
+  const int lmax = args.getInt("lmax", 15);
+  if (lmax < 1 || lmax > render::kMaxIsdDegree)
+    throw Error(ExitCode::kUsage, "--lmax must be in 1.." + std::to_string(render::kMaxIsdDegree));
+  const sh::Window window = sh::parseWindow(args.getString("window", "hann"));
+  std::string variant_name = args.getString("isd-variant", "auto");
+  if (variant_name != "auto" && variant_name != "generated" && variant_name != "generic")
+    throw Error(ExitCode::kUsage, "--isd-variant must be 'auto', 'generated' or 'generic'");
+  if (variant_name == "auto") variant_name = lmax <= render::kMaxGeneratedDegree ? "generated" : "generic";
+  if (variant_name == "generated" && lmax > render::kMaxGeneratedDegree)
+    throw Error(ExitCode::kUsage, "--isd-variant generated goes up to --lmax " +
+                                      std::to_string(render::kMaxGeneratedDegree) + " (see --help)");
+  const int frames = args.getInt("frames", 1);
+  if (frames < 1 || frames > 1000) throw Error(ExitCode::kUsage, "--frames must be in 1..1000");
   const std::string mirror = args.getString("mirror", "all");
   if (mirror != "all" && mirror != "metallic")
     throw Error(ExitCode::kUsage, "--mirror must be 'all' or 'metallic' (got '" + mirror + "')");
+  if (args.has("aov") && request.method != render::Method::kIsd)
+    throw Error(ExitCode::kUsage, "--aov shows the ISD kernel: use it with --method isd");
 
   std::optional<std::filesystem::path> exr_path, png_path;
   if (auto out = args.get("out")) exr_path = *out;
@@ -80,29 +155,68 @@ int runRender(const Words& words) {
   scene::Camera camera = chooseCamera(args, inputs.scene);
   double load_ms = msSince(start);
 
-  gpu::ContextOptions options;
-  options.device_substring = args.getString("device", "");
-  options.force_validation = args.has("validation");
-  gpu::Context context(options);
-  render::checkResolution(context, width, height);
-
   render::RenderSettings settings;
   settings.width = width;
   settings.height = height;
   settings.mirror_mode = mirror == "all" ? shared::kMirrorAll : shared::kMirrorMetallic;
   settings.irradiance_sh = inputs.irradiance_sh;
+  const ImageRGB* shading_envmap = &inputs.envmap;
+  render::BandLimitedEnv band_limited;
+  if (env_mode == "sh") {
+    band_limited = render::makeBandLimitedEnv(inputs.envmap, lmax, window);
+    shading_envmap = &band_limited.image;
+    std::printf("E_L: lmax %d, window %s: projection %.1f ms, reconstruction %.1f ms\n", lmax,
+                sh::windowName(window), band_limited.project_ms, band_limited.reconstruct_ms);
+  }
+  if (request.method == render::Method::kIsd) {
+    render::IsdTableTiming table_timing;
+    settings.isd = render::makeIsdSetup(lmax, band_limited.coefficients,
+                                variant_name == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated,
+                                &table_timing);
+    std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
+  }
+
+  gpu::ContextOptions options;
+  options.device_substring = args.getString("device", "");
+  options.force_validation = args.has("validation");
+  gpu::Context context(options);
+  render::checkResolution(context, width, height);
   start = std::chrono::steady_clock::now();
-  render::Renderer renderer(context, inputs.scene, inputs.envmap, settings);
+  render::Renderer renderer(context, inputs.scene, *shading_envmap, settings);
   double setup_ms = msSince(start);
+  if (request.method == render::Method::kIsd)
+    std::printf("ISD shader (%s): %s\n", variant_name.c_str(),
+                variant_name == "generic" ? "built with the project"
+                : renderer.isdShaderFromCache()
+                    ? "reused from the cache"
+                    : ("generated and compiled in " + std::to_string(static_cast<int>(renderer.isdShaderGenerationMs())) +
+                       " ms").c_str());
 
   render::CameraFrame frame = render::makeCameraFrame(camera, width, height, nearPlaneFor(inputs.scene, camera));
-  render::FrameTimings timings;
-  ImageRGB image = renderer.render(frame, &timings);
+  std::vector<render::FrameTimings> timings(frames);
+  ImageRGB image;
+  for (int i = 0; i < frames; ++i) {
+    if (frames > 1) std::printf("\rframe %d/%d", i + 1, frames), std::fflush(stdout);
+    image = renderer.render(frame, request, &timings[i]);
+  }
+  if (frames > 1) std::printf("\n");
+  std::vector<render::FrameTimings> sorted = timings;
+  std::sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.frame_ms < b.frame_ms; });
+  const render::FrameTimings& median = sorted[sorted.size() / 2];
 
   if (exr_path) io::writeExr(*exr_path, image);
   if (png_path) io::writePng(*png_path, image, static_cast<float>(exposure));
-  std::printf("rendered %dx%d, method %s: load %.1f ms, GPU setup %.1f ms, G-buffer %.1f ms, shading %.1f ms\n",
-              width, height, method.c_str(), load_ms, setup_ms, timings.gbuffer_ms, timings.shade_ms);
+  if (args.has("aov")) writeAovs(*args.get("aov"), renderer.readKernelImages());
+  std::printf("rendered %dx%d, method %s: load %.1f ms, GPU setup %.1f ms, frame %.1f ms%s", width, height,
+              methodName(request.method), load_ms, setup_ms, median.frame_ms, frames > 1 ? " (median)" : "");
+  if (request.method == render::Method::kSsaa)
+    std::printf(" (%d samples)\n", request.ssaa * request.ssaa);
+  else
+    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f ms)\n", median.gbuffer_ms, median.shade_ms,
+                median.curvature_ms, median.isd_ms);
+  if (request.method == render::Method::kIsd)
+    std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",
+                median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);
   if (exr_path) std::printf("wrote %s\n", exr_path->string().c_str());
   if (png_path) std::printf("wrote %s\n", png_path->string().c_str());
   return 0;

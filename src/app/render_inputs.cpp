@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "content/default_content.h"
+#include "content/default_envmap.h"
+#include "content/default_scene.h"
 #include "core/error.h"
 #include "io/envmap_io.h"
 #include "scene/gltf_loader.h"

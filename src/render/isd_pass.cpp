@@ -15,7 +15,7 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
     : width_(output.width()), height_(output.height()) {
   const int directions = 2 * table.lmax + 1;
   if (env.lmax != table.lmax || static_cast<int>(table.directions.size()) != directions ||
-      table.weights.size() != static_cast<size_t>(table.sigma_count) * table.aspect_count * (table.lmax + 1) * directions ||
+      table.weights.size() < static_cast<size_t>(table.sigma_count) * table.aspect_count * (table.lmax + 1) * directions ||
       table.sigma_count < 2 || table.aspect_count < 2)
     throw Error(ExitCode::kInternal, "ISD table and envmap coefficients disagree on their sizes");
 
@@ -52,6 +52,9 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   int32_t lmax_constant = table.lmax;
   VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
   VkSpecializationInfo specialization{1, &entry, sizeof(int32_t), &lmax_constant};
+  if (variant == IsdVariant::kGenerated && table.lmax > kMaxGeneratedDegree)
+    throw Error(ExitCode::kUsage, "the generated ISD shader goes up to L = " + std::to_string(kMaxGeneratedDegree) +
+                                      " (lavapipe's compile time explodes beyond); use the generic variant");
   if (variant == IsdVariant::kGenerated) {
     GeneratedShader shader = generatedIsdShader(env, shader_cache_dir);
     shader_generation_ms_ = shader.generate_ms;

@@ -24,7 +24,8 @@ struct IsdTableData {
   float log_sigma_min = 0, log_sigma_step = 0;
   float aspect_min = 0, aspect_step = 0;
   std::vector<glm::vec4> directions;  // 2 lmax + 1, canonical kernel frame (xyz)
-  std::vector<float> weights;         // pi_l lambda_l^m per cell, band, direction
+  std::vector<float> weights;         // pi_l lambda_l^m per cell, band, direction (cells beyond
+                                      // sigma_count x aspect_count, like the math core's delta cell, are unused)
 };
 
 enum class IsdVariant { kGenerated, kGeneric };

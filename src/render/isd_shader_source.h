@@ -5,6 +5,11 @@
 //    envmap's coefficients as literals, compiled at run time. On lavapipe 22.3 this is the fast one:
 //    it has no scalar path for loop-indexed buffer loads.
 // Generated SPIR-V is cached on disk under a hash of its full source.
+//
+// Lavapipe (Mesa 22.3) compiles compute shaders as LLVM coroutines, and that compile grows
+// super-linearly with the unrolled body: measured here, L = 30 builds in ~0.5 s while L = 40 did
+// not finish in 10 minutes. So generated shaders stop at kMaxGeneratedDegree and higher degrees
+// use the generic variant.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +20,8 @@
 #include "sh/sh_coefficients.h"
 
 namespace isd::render {
+
+constexpr int kMaxGeneratedDegree = 30;
 
 // GLSL defining `vec3 bands[kLmax + 1]` and `void envBands(vec3 s)` for these coefficients,
 // unrolled; the same math as shaders/include/generic/isd_env_bands.glsl.

@@ -1,0 +1,82 @@
+#include "render/isd_table.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "core/cache_dir.h"
+#include "sh/decomposition_table.h"
+
+namespace isd::render {
+namespace {
+
+std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool writeBytesAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+  std::error_code error;
+  std::filesystem::create_directories(path.parent_path(), error);
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) return false;
+  }
+  std::filesystem::rename(temporary, path, error);
+  return !error;
+}
+
+}  // namespace
+
+IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, IsdTableTiming* timing) {
+  auto start = std::chrono::steady_clock::now();
+  sh::DecompositionTableParams params;
+  params.lmax = lmax;
+  if (const char* probe = std::getenv("PROBE_SIGMAS")) params.sigma_count = std::atoi(probe);
+  const std::filesystem::path cache_dir = cacheDirectory();
+  const std::filesystem::path cache_file =
+      cache_dir / ("table_L" + std::to_string(lmax) + "_" + std::to_string(params.sigma_count) + "x" +
+                   std::to_string(params.aspect_count) + ".bin");
+
+  std::optional<sh::DecompositionTable> table;
+  std::string how;
+  if (std::filesystem::exists(cache_file)) {
+    table = sh::deserializeTable(readBytes(cache_file), params);
+    how = table ? "read from cache " + cache_file.string() : "cache " + cache_file.string() + " was stale or corrupt; rebuilt";
+  }
+  if (!table) {
+    table = sh::buildDecompositionTable(params);
+    if (how.empty()) how = "built";
+    if (!writeBytesAtomically(cache_file, sh::serializeTable(*table))) how += " (could not write the cache)";
+  }
+
+  IsdSetup setup;
+  setup.table.lmax = lmax;
+  setup.table.sigma_count = params.sigma_count;
+  setup.table.aspect_count = params.aspect_count;
+  setup.table.log_sigma_min = static_cast<float>(std::log(params.sigma_min));
+  setup.table.log_sigma_step =
+      static_cast<float>((std::log(params.sigma_max) - std::log(params.sigma_min)) / (params.sigma_count - 1));
+  setup.table.aspect_min = static_cast<float>(params.aspect_min);
+  setup.table.aspect_step = static_cast<float>((1.0 - params.aspect_min) / (params.aspect_count - 1));
+  for (const sh::Vec3& d : table->directions)
+    setup.table.directions.emplace_back(static_cast<float>(d.x), static_cast<float>(d.y), static_cast<float>(d.z), 0.0f);
+  setup.table.weights = table->gpuWeights();
+  setup.env = env;
+  setup.variant = variant;
+  setup.shader_cache_dir = cache_dir;
+  if (timing) {
+    timing->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timing->description = how + ", " + std::to_string(params.sigma_count) + " sigma x " +
+                          std::to_string(params.aspect_count) + " aspect cells, sigma " +
+                          std::to_string(params.sigma_min) + ".." + std::to_string(params.sigma_max) + " rad";
+  }
+  return setup;
+}
+
+}  // namespace isd::render
