@@ -35,7 +35,7 @@ namespace isd::sh {
 struct DecompositionTableParams {
   int lmax = 15;
   int sigma_count = 64;
-  int aspect_count = 16;
+  int aspect_count = 32;
   double sigma_min = 0.005;                  // radians (0.29 degrees)
   double sigma_max = 1.6;                    // radians (92 degrees, past a hemisphere's half-width)
   double aspect_min = 0.05;

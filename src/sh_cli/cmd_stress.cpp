@@ -45,9 +45,11 @@ int runStress(const Words& words) {
       if (std::filesystem::exists(shared / name)) options.envmaps.push_back(shared / name);
   }
   const std::filesystem::path out_dir = args.getString("out-dir", "docs");
-  const std::filesystem::path data_dir = out_dir / "stability_data";
+  // The CSV series behind the plots are scratch data: kept out of the source tree.
+  const std::filesystem::path data_dir = std::filesystem::temp_directory_path() / "isd_stress_data";
   std::filesystem::create_directories(data_dir);
 
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress stays visible when piped to a file
   const auto start = std::chrono::steady_clock::now();
   sh_cli::StressReport report(data_dir);
   sh_cli::stressShAccuracy(report, options);
@@ -66,7 +68,7 @@ int runStress(const Words& words) {
   md << "# Numerical stability of the ISD math core\n\n"
      << "Written by `isd stress" << (options.quick ? " --quick" : "") << "` (src/sh_cli/cmd_stress.cpp) in "
      << static_cast<int>(seconds) << " s; rerun it to refresh every number and plot here. Conventions and "
-     << "definitions: docs/math.md. CSV series behind the plots: " << data_dir.filename().string() << "/.\n"
+     << "definitions: docs/math.md. The CSV series behind the plots are written to " << data_dir.string() << ".\n"
      << (plotted ? "" : "\n**Plots missing**: /usr/bin/python3 with matplotlib was not available; the tables hold the data.\n")
      << report.markdown();
   md.close();

@@ -119,7 +119,8 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
 
   // Table interpolation error: at every cell centre, table lookup against the exact decomposition.
   std::vector<std::vector<std::string>> table_rows;
-  for (int lmax : {5, 15}) {
+  for (int lmax : {5, 15, 30}) {
+    if (options.quick && lmax > 15) break;
     sh::DecompositionTableParams params;
     params.lmax = lmax;
     const auto start = std::chrono::steady_clock::now();
@@ -128,6 +129,7 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
     const sh::ShCoefficientsRGB env = testEnvironment(lmax, options, env_name);
     const sh::ZonalSolver solver(table.directions, lmax, params.usage);
     std::vector<double> errors;
+    double worst = -1.0, worst_sigma = 0.0, worst_aspect = 0.0;
     const int stride = options.quick ? 4 : 1;
     for (int i = 0; i + 1 < params.sigma_count; i += stride)
       for (int j = 0; j + 1 < params.aspect_count; j += stride) {
@@ -135,21 +137,34 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
         const double aspect = 0.5 * (table.gridAspect(j) + table.gridAspect(j + 1));
         const sh::ZonalWeights exact = solver.solve(sh::kernelShCoefficients({sigma, sigma * aspect}, lmax).values);
         const sh::Rotation rotation = sampleRotation(i + 3 * j);
-        errors.push_back(relativeError(sh::isdIntegral(table.lookup(sigma, aspect), table.directions, env, rotation),
-                                       sh::isdIntegral(exact, table.directions, env, rotation), env));
+        const auto truth = sh::isdIntegral(exact, table.directions, env, rotation);
+        const auto looked_up = sh::isdIntegral(table.lookup(sigma, aspect), table.directions, env, rotation);
+        double error = 0.0;  // relative to the integral itself (or the mean, if the integral is smaller)
+        for (int c = 0; c < 3; ++c)
+          error = std::max(error, std::abs(looked_up[c] - truth[c]) /
+                                      std::max(std::abs(truth[c]), std::abs(env.rgb[0][c]) / std::sqrt(4.0 * std::numbers::pi)));
+        errors.push_back(error);
+        if (error > worst) {
+          worst = error;
+          worst_sigma = sigma;
+          worst_aspect = aspect;
+        }
       }
     table_rows.push_back({std::to_string(lmax),
                           std::to_string(params.sigma_count) + " x " + std::to_string(params.aspect_count),
-                          formatNumber(*std::max_element(errors.begin(), errors.end())), formatNumber(median(errors)),
+                          formatNumber(worst), formatNumber(worst_sigma) + ", " + formatNumber(worst_aspect),
+                          formatNumber(median(errors)),
                           formatNumber(table.worst_convergence), formatNumber(build_seconds, 2),
                           formatNumber(table.weights.size() * 4.0 / 1048576.0, 3)});
   }
   report.paragraph("Table interpolation error: at the centre of every grid cell (geometric mean sigma, mean aspect), "
                    "the ISD integral with bilinearly interpolated weights against the exactly decomposed kernel, "
-                   "relative to the mean radiance. Default grid: sigma_major log-spaced over [" +
+                   "relative to the exact integral (or the mean radiance where that is larger), one rotation per "
+                   "cell. The error is second order in the grid steps; it is largest for wide, elongated kernels "
+                   "(sigma ~ 1 rad), whose low bands change fastest with sigma. Default grid: sigma_major log-spaced over [" +
                    formatNumber(defaults.sigma_min) + ", " + formatNumber(defaults.sigma_max) + "] rad, aspect over [" +
                    formatNumber(defaults.aspect_min) + ", 1].");
-  table_rows.empty() ? void() : report.table({"L", "grid", "max", "median", "kernel quadrature convergence", "build (s)", "GPU MiB (float)"}, table_rows);
+  table_rows.empty() ? void() : report.table({"L", "grid", "max", "at (sigma, aspect)", "median", "kernel quadrature convergence", "build (s)", "GPU MiB (float)"}, table_rows);
 }
 
 }  // namespace isd::sh_cli
