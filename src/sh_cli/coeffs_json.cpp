@@ -28,14 +28,16 @@ const char* const kConventionTag =
 
 std::string coefficientsToJson(const sh::ShCoefficientsRGB& coefficients) {
   sh::validateCoefficients(coefficients, "SH coefficients to write");
-  json document;
-  document["lmax"] = coefficients.lmax;
-  document["window"] = sh::windowName(coefficients.window);
-  document["convention"] = kConventionTag;
-  json list = json::array();
-  for (const auto& rgb : coefficients.rgb) list.push_back({rgb[0], rgb[1], rgb[2]});
-  document["coefficients"] = std::move(list);
-  return document.dump(1) + "\n";
+  // One [r, g, b] triple per line (in index order) keeps the file readable and diffable; values
+  // are written with round-trip precision by nlohmann::json.
+  std::string text = "{\n \"lmax\": " + std::to_string(coefficients.lmax) + ",\n \"window\": " +
+                     json(sh::windowName(coefficients.window)).dump() + ",\n \"convention\": " +
+                     json(kConventionTag).dump() + ",\n \"coefficients\": [\n";
+  for (size_t i = 0; i < coefficients.rgb.size(); ++i) {
+    const auto& rgb = coefficients.rgb[i];
+    text += "  " + json::array({rgb[0], rgb[1], rgb[2]}).dump() + (i + 1 < coefficients.rgb.size() ? ",\n" : "\n");
+  }
+  return text + " ]\n}\n";
 }
 
 sh::ShCoefficientsRGB coefficientsFromJson(const std::string& text, const std::string& source) {
