@@ -70,7 +70,10 @@ int runStress(const Words& words) {
      << static_cast<int>(seconds) << " s; rerun it to refresh every number and plot here. Conventions and "
      << "definitions: docs/math.md. The CSV series behind the plots are written to " << data_dir.string() << ".\n"
      << (plotted ? "" : "\n**Plots missing**: /usr/bin/python3 with matplotlib was not available; the tables hold the data.\n")
-     << report.markdown();
+     << "\nThe machine is a 2-core VM shared with other jobs: timings are upper bounds (a second thread often "
+     << "found its core busy), accuracy figures are exact reruns.\n\n## Summary\n\n";
+  for (const std::string& finding : report.findings()) md << "- " << finding << "\n";
+  md << report.markdown();
   md.close();
   if (!md) throw Error(ExitCode::kFileAccess, "cannot write " + (out_dir / "stability.md").string());
   std::printf("\nwrote %s (%.0f s)%s\n", (out_dir / "stability.md").string().c_str(), seconds,

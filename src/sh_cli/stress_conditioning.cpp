@@ -34,6 +34,8 @@ void stressConditioning(StressReport& report, const StressOptions& options) {
   report.image("stability_cond.png", "cond(M_l) against l");
 
   std::vector<std::vector<std::string>> rows;
+  std::string summary = "Worst cond(M_l) of the shipped sets, minimum norm:";
+  double worst_square = 0.0;
   for (int lmax : {5, 10, 15, 20, 30, 40, 80}) {
     if (options.quick && lmax > 30) break;
     const auto set = sh::shippedDirections(lmax);
@@ -43,12 +45,16 @@ void stressConditioning(StressReport& report, const StressOptions& options) {
     const auto rnd = sh::bandConditionNumbers(sh::randomDirections(2 * lmax + 1, 7), lmax, DirectionUsage::kMinimumNorm);
     const auto fib = sh::bandConditionNumbers(sh::fibonacciDirections(2 * lmax + 1), lmax, DirectionUsage::kMinimumNorm);
     const auto fib_sq = sh::bandConditionNumbers(sh::fibonacciDirections(2 * lmax + 1), lmax, DirectionUsage::kSquarePrefix);
+    summary += " L = " + std::to_string(lmax) + ": **" + formatNumber(worst(mn)) + "**;";
+    worst_square = std::max(worst_square, worst(sq));
     rows.push_back({std::to_string(lmax), formatNumber(worst(mn)), std::to_string(worst_band), formatNumber(worst(sq)),
                     formatNumber(worst(rnd)), formatNumber(worst(fib)), formatNumber(worst(fib_sq)),
                     formatNumber(sh::minimumAntipodalSeparation(set) * 180.0 / 3.141592653589793)});
   }
   report.paragraph("Worst cond(M_l) over l <= L. Targets (issue 3, minimum-norm): <= 35 at L = 15, <= 80 at "
                    "L = 30, <= 160 at L = 80. The project uses the minimum-norm usage (DirectionUsage::kMinimumNorm).");
+  report.finding(summary + " targets 35 / 80 / 160 at L = 15 / 30 / 80. Square-prefix use of the same sets reaches " +
+                 formatNumber(worst_square) + ", so the minimum-norm usage is the one shipped (chosen by measurement).");
   report.table({"L", "shipped min-norm", "worst band", "shipped square-prefix", "random min-norm",
                 "Fibonacci min-norm", "Fibonacci square", "min antipodal sep. (deg)"},
                rows);

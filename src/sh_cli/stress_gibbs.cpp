@@ -56,6 +56,9 @@ void stressGibbs(StressReport& report, const StressOptions& options) {
                                                                              options.threads)), 3) + " %");
       rows.push_back(row);
     }
+  if (!rows.empty())
+    report.finding("Gibbs undershoot of a 2.5 degree sun at L = 15: " + rows[0][2] + " unwindowed, " + rows[0][3] +
+                   " Hann (the default), " + rows[0][4] + " Lanczos.");
   report.paragraph("min E_L / max E_L (green channel, reconstructed at 512x256) in percent: how far below zero "
                    "the band-limited map rings. The project default window is Hann (sh::kDefaultWindow).");
   report.table({"map", "L", "no window", "Hann", "Lanczos"}, rows);

@@ -101,6 +101,8 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
         }
       }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.finding("ISD vs brute force at L = " + std::to_string(lmax) + ": double " + formatNumber(worst_double) +
+                   ", float " + formatNumber(worst_float) + " (worst, relative to the mean radiance).");
     rows.push_back({std::to_string(lmax), env_name, std::to_string(double_errors.size()), formatNumber(worst_double),
                     formatNumber(median(double_errors)), formatNumber(worst_float), formatNumber(median(float_errors)),
                     worst_shape, formatNumber(seconds, 2)});
@@ -150,6 +152,9 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
           worst_aspect = aspect;
         }
       }
+    report.finding("Table interpolation error at L = " + std::to_string(lmax) + " (" + std::to_string(params.sigma_count) +
+                   " x " + std::to_string(params.aspect_count) + "): median " + formatNumber(median(errors)) + ", worst " +
+                   formatNumber(worst) + " of the integral.");
     table_rows.push_back({std::to_string(lmax),
                           std::to_string(params.sigma_count) + " x " + std::to_string(params.aspect_count),
                           formatNumber(worst), formatNumber(worst_sigma) + ", " + formatNumber(worst_aspect),

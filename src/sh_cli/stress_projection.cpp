@@ -41,12 +41,18 @@ void stressProjection(StressReport& report, const StressOptions& options) {
   const ImageRGB map = syntheticMap(2048, 1024);
   for (int lmax : {15, 80}) {
     if (options.quick && lmax > 15) break;
-    for (int threads : {1, options.threads}) {
+    std::vector<int> thread_counts = {1};
+    if (options.threads > 1) thread_counts.push_back(options.threads);
+    for (int threads : thread_counts) {
       const double seconds = secondsFor([&] { sh::projectEquirect(map, lmax, sh::RowQuadrature::kFejer, threads); },
                                         lmax > 15 ? 1 : 3);
-      const double recon = secondsFor([&] { sh::reconstructEquirect(sh::projectEquirect(map, lmax, sh::RowQuadrature::kFejer, threads), 2048, 1024, threads); }, 1) - seconds;
+      const sh::ShCoefficientsRGB coefficients = sh::projectEquirect(map, lmax, sh::RowQuadrature::kFejer, threads);
+      const double recon = secondsFor([&] { sh::reconstructEquirect(coefficients, 2048, 1024, threads); }, lmax > 15 ? 1 : 3);
       rows.push_back({"synthetic 2048x1024", std::to_string(lmax), std::to_string(threads), formatNumber(seconds),
-                      formatNumber(std::max(recon, 0.0))});
+                      formatNumber(recon)});
+      if (threads == 1)
+        report.finding("Projection of a 2048x1024 map at L = " + std::to_string(lmax) + ": **" + formatNumber(seconds) +
+                       " s** on one thread (reconstruction " + formatNumber(recon) + " s).");
     }
   }
   for (const auto& path : options.envmaps) {

@@ -27,6 +27,9 @@ class StressReport {
   void csv(const std::string& name, const std::vector<std::string>& header,
            const std::vector<std::vector<double>>& rows);
   void image(const std::string& file, const std::string& caption);  // ![caption](file)
+  // A one-line finding for the summary at the top of docs/stability.md.
+  void finding(const std::string& text) { findings_.push_back(text); }
+  const std::vector<std::string>& findings() const { return findings_; }
 
   std::string markdown() const { return markdown_.str(); }
   const std::filesystem::path& dataDir() const { return data_dir_; }
@@ -34,6 +37,7 @@ class StressReport {
  private:
   std::filesystem::path data_dir_;
   std::ostringstream markdown_;
+  std::vector<std::string> findings_;
 };
 
 std::string formatNumber(double value, int significant = 3);  // %.3g, "inf", "nan"

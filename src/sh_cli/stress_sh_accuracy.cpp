@@ -105,6 +105,11 @@ void stressShAccuracy(StressReport& report, const StressOptions& options) {
                    (breakdown_1e1 < 0 ? std::string("none <= ") + std::to_string(lmax) : std::to_string(breakdown_1e1)) +
                    ". Non-finite values (float and double, all probes, l <= " + std::to_string(lmax) +
                    "): " + std::to_string(non_finite) + ".");
+  report.finding("SH evaluation: float error (vs double, relative to the band magnitude) " + formatNumber(float_error[std::min(40, lmax)]) +
+                 " at l = 40, " + formatNumber(float_error[std::min(150, lmax)]) + " at l = 150; **float breakdown (error > 1e-3) at l = " +
+                 (breakdown_1e3 < 0 ? std::string("none <= ") + std::to_string(lmax) : std::to_string(breakdown_1e3)) +
+                 "**; double vs mpmath " + (double_error.count(1000) ? formatNumber(double_error[1000]) : std::string("-")) +
+                 " at l = 1000; " + std::to_string(non_finite) + " non-finite values.");
   report.image("stability_sh_error.png", "SH error against degree");
 }
 
