@@ -17,22 +17,13 @@ layout(set = 0, binding = kBindingIsdKernelAxis, rgba32f) uniform readonly image
 layout(set = 0, binding = kBindingIsdKernelMajor, rgba32f) uniform readonly image2D kernel_major;
 layout(set = 0, binding = kBindingIsdAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
 layout(std430, set = 0, binding = kBindingIsdDirections) readonly buffer Directions { vec4 directions[]; };
-layout(std430, set = 0, binding = kBindingIsdTable) readonly buffer Table { float weights[]; };
+layout(std430, set = 0, binding = kBindingIsdTable) readonly buffer Table { vec4 weights[]; };
 layout(std430, set = 0, binding = kBindingIsdEnv) readonly buffer Env { vec4 env[]; };
 layout(set = 0, binding = kBindingIsdOutput, rgba32f) uniform writeonly image2D out_color;
 layout(std430, set = 0, binding = kBindingIsdStats) buffer Stats { uint path_counts[]; };
 
-#include "isd_env_bands.glsl"
-
 // World direction -> SH frame (docs/conventions.md).
 vec3 toShFrame(vec3 d) { return vec3(-d.z, -d.x, d.y); }
-
-vec3 envAt(vec3 world_direction) {
-  envBands(toShFrame(world_direction));
-  vec3 sum = vec3(0.0);
-  for (int l = 0; l <= kLmax; ++l) sum += bands[l];
-  return sum;
-}
 
 // The four table cells around a pixel's kernel shape and their bilinear weights.
 struct Cells {
@@ -40,23 +31,27 @@ struct Cells {
   float w00, w10, w01, w11;
 };
 
-// One direction's contribution sum_l weight(l, m) E_l(R d_m); the band loop is unrolled by 4 for
-// llvmpipe's loop limiter (see isd_env_bands.glsl).
-float cellWeight(Cells cells, int offset) {
+// pi_l lambda_l^m of the pixel's kernel: the bilinear blend of four table cells.
+// Bands are stored four to a vec4 (group g holds l = 4g..4g+3), so one load serves four bands.
+const int kBandGroups = (kLmax + 4) / 4;
+
+vec4 groupWeights(Cells cells, int offset) {
   return cells.w00 * weights[cells.c00 + offset] + cells.w10 * weights[cells.c10 + offset] +
          cells.w01 * weights[cells.c01 + offset] + cells.w11 * weights[cells.c11 + offset];
 }
 
+// Supplies envBands(s) (bands[l] = E_l(s)), weightedBands(cells, m, D) = sum_l weight(l, m)
+// bands[l] and bandTotal() = sum_l bands[l]: the generic file, or a generated one with literals.
+#include "isd_env_bands.glsl"
+
+vec3 envAt(vec3 world_direction) {
+  envBands(toShFrame(world_direction));
+  return bandTotal();
+}
+
 vec3 directionTerm(int m, int direction_count, mat3 frame, Cells cells) {
   envBands(toShFrame(frame * directions[m].xyz));
-  vec3 sum = vec3(0.0);
-  for (int l = 0; l <= kLmax; l += 4) {
-    sum += cellWeight(cells, l * direction_count + m) * bands[l];
-    if (l + 1 <= kLmax) sum += cellWeight(cells, (l + 1) * direction_count + m) * bands[l + 1];
-    if (l + 2 <= kLmax) sum += cellWeight(cells, (l + 2) * direction_count + m) * bands[l + 2];
-    if (l + 3 <= kLmax) sum += cellWeight(cells, (l + 3) * direction_count + m) * bands[l + 3];
-  }
-  return sum;
+  return weightedBands(cells, m * kBandGroups);
 }
 
 void main() {
@@ -83,7 +78,7 @@ void main() {
   float aspect_position = (aspect - p.range.z) / p.range.w;
   int i0 = min(int(sigma_position), sigma_count - 2), j0 = min(int(aspect_position), aspect_count - 2);
   float fi = sigma_position - float(i0), fj = aspect_position - float(j0);
-  int cell_stride = (kLmax + 1) * direction_count;
+  int cell_stride = direction_count * kBandGroups;
   int cell00 = (j0 * sigma_count + i0) * cell_stride;
   int cell10 = cell00 + cell_stride;
   int cell01 = cell00 + sigma_count * cell_stride;

@@ -104,8 +104,9 @@ ISD_STRUCT(ShadeUniforms) {
 };
 
 // ISD pass parameters. Table weights hold pi_l lambda_l^m (window already in the env
-// coefficients) for band l and direction m at grid cell (sigma index i, aspect index j):
-//   weights[((j * sigma_count + i) * (lmax + 1) + l) * direction_count + m]
+// coefficients) for band l and direction m at grid cell (sigma index i, aspect index j), four
+// bands to a vec4 (G = (lmax + 4) / 4 groups, zero beyond lmax):
+//   weights[((j * sigma_count + i) * direction_count + m) * G + l / 4][l % 4]
 // with log(sigma_major) = log_sigma_min + i * log_sigma_step and
 // aspect = sigma_minor / sigma_major = aspect_min + j * aspect_step.
 ISD_STRUCT(IsdParams) {

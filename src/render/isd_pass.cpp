@@ -9,6 +9,18 @@
 
 namespace isd::render {
 
+std::vector<float> groupWeightsByFour(const IsdTableData& table) {
+  const int directions = 2 * table.lmax + 1, groups = (table.lmax + 4) / 4;
+  const size_t cells = static_cast<size_t>(table.sigma_count) * table.aspect_count;
+  std::vector<float> grouped(cells * directions * groups * 4, 0.0f);
+  for (size_t cell = 0; cell < cells; ++cell)
+    for (int l = 0; l <= table.lmax; ++l)
+      for (int m = 0; m < directions; ++m)
+        grouped[((cell * directions + m) * groups + l / 4) * 4 + l % 4] =
+            table.weights[(cell * (table.lmax + 1) + l) * directions + m];
+  return grouped;
+}
+
 IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                  const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env,
                  IsdVariant variant, const std::filesystem::path& shader_cache_dir)
@@ -30,7 +42,8 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   directions_ = gpu::Buffer::createWithData(context, table.directions.data(),
                                             table.directions.size() * sizeof(glm::vec4),
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-  weights_ = gpu::Buffer::createWithData(context, table.weights.data(), table.weights.size() * sizeof(float),
+  std::vector<float> grouped = groupWeightsByFour(table);
+  weights_ = gpu::Buffer::createWithData(context, grouped.data(), grouped.size() * sizeof(float),
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   env_ = gpu::Buffer::createWithData(context, env_rgb.data(), env_rgb.size() * sizeof(glm::vec4),
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);

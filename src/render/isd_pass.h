@@ -28,6 +28,11 @@ struct IsdTableData {
                                       // sigma_count x aspect_count, like the math core's delta cell, are unused)
 };
 
+// The GPU copy of the weights: bands grouped four to a vec4 so one load serves four bands,
+//   grouped[((cell * (2L+1) + m) * G + l/4) * 4 + l%4],  G = (L+4)/4, cell = j * sigma_count + i,
+// with zeros for l > L (documented at shared::IsdParams).
+std::vector<float> groupWeightsByFour(const IsdTableData& table);
+
 enum class IsdVariant { kGenerated, kGeneric };
 
 struct IsdPathCounts {

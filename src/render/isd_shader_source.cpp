@@ -85,7 +85,19 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env) {
     }
     glsl << "  }\n";
   }
-  glsl << "}\n#endif\n";
+  glsl << "}\n";
+  // Constant band indices keep bands[] in registers (a loop here would index it dynamically).
+  glsl << "vec3 weightedBands(Cells cells, int offset) {\n  vec3 sum = vec3(0.0);\n";
+  const char* lanes = "xyzw";
+  for (int g = 0; 4 * g <= lmax; ++g) {
+    glsl << "  { vec4 w = groupWeights(cells, offset + " << g << ");";
+    for (int c = 0; c < 4 && 4 * g + c <= lmax; ++c) glsl << " sum += w." << lanes[c] << " * bands[" << 4 * g + c << "];";
+    glsl << " }\n";
+  }
+  glsl << "  return sum;\n}\n";
+  glsl << "vec3 bandTotal() {\n  return bands[0]";
+  for (int l = 1; l <= lmax; ++l) glsl << " + bands[" << l << "]";
+  glsl << ";\n}\n#endif\n";
   return glsl.str();
 }
 

@@ -55,4 +55,24 @@ void envBands(vec3 s) {
   }
 }
 
+// sum_l weight(l, m) bands[l]; `offset` = m * kBandGroups selects direction m's band groups.
+vec3 weightedBands(Cells cells, int offset) {
+  vec3 sum = vec3(0.0);
+  for (int g = 0; g < kBandGroups; ++g) {
+    vec4 w = groupWeights(cells, offset + g);
+    int l = 4 * g;
+    sum += w.x * bands[l];
+    if (l + 1 <= kLmax) sum += w.y * bands[l + 1];
+    if (l + 2 <= kLmax) sum += w.z * bands[l + 2];
+    if (l + 3 <= kLmax) sum += w.w * bands[l + 3];
+  }
+  return sum;
+}
+
+vec3 bandTotal() {
+  vec3 sum = vec3(0.0);
+  for (int l = 0; l <= kLmax; ++l) sum += bands[l];
+  return sum;
+}
+
 #endif
