@@ -72,7 +72,8 @@ std::vector<uint8_t> makeDefaultSceneGlb() {
   scene.addNode("torus", torus, {0.6f, -0.15f, 0.2f}, tilt);
 
   // Floor ripples: 0.3-unit concentric waves (slopes up to ~14 degrees) plus a 0.125-unit crossed
-  // ripple (~12 degrees), sampled 8 vertices per fine wavelength (384 cells over 6 units).
+  // ripple (~12 degrees), sampled 4 vertices per fine wavelength (192 cells over 6 units: 74k
+  // triangles, which keeps 16x16 supersampling affordable on lavapipe).
   RippleWaves waves;
   waves.centre = {0.4f, 0.6f};
   waves.radial_amplitude = 0.012f;
@@ -80,7 +81,7 @@ std::vector<uint8_t> makeDefaultSceneGlb() {
   waves.fine_amplitude = 0.004f;
   waves.fine_wavelength = 0.125f;
   const int floor = scene.addMesh(
-      "rippled_floor", makeRippledSurface(kDefaultSceneHalfExtent, kFloorHeight, 384, waves), blue);
+      "rippled_floor", makeRippledSurface(kDefaultSceneHalfExtent, kFloorHeight, 192, waves), blue);
   scene.addNode("rippled_floor", floor, {0.0f, 0.0f, 0.0f});
 
   scene.addLookAtCamera("default_camera", {0.0f, 1.7f, 6.2f}, {0.2f, -0.1f, 0.0f},

@@ -16,8 +16,8 @@ TEST(DefaultSceneLoads, ThroughTheGltfLoader) {
   EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
 
   // Triangles, from the generator's tessellations: large sphere 96x192, three medium 48x96,
-  // 30 tiny 10x20 (2 per quad each), torus 128x48, floor 384x384.
-  const size_t expected = 2 * (96 * 192 + 3 * 48 * 96 + 30 * 10 * 20 + 128 * 48 + 384 * 384);
+  // 30 tiny 10x20 (2 per quad each), torus 128x48, floor 192x192.
+  const size_t expected = 2 * (96 * 192 + 3 * 48 * 96 + 30 * 10 * 20 + 128 * 48 + 192 * 192);
   EXPECT_EQ(scene.triangleCount(), expected);
   // 1 large + 3 medium + tiny ones + torus + floor, each its own surface.
   EXPECT_EQ(scene.surface_count, 1u + 3u + isd::content::kDefaultTinySphereCount + 1u + 1u);
