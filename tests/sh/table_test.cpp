@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "sh/decomposition_table.h"
 #include "sh/kernel.h"
+#include "sh/reference.h"
 #include "sh_cli/table_cache.h"
 
 namespace isd::sh {
@@ -68,6 +69,31 @@ TEST(DecompositionTable, BlendsToTheDeltaKernelBelowSigmaMin) {
   for (size_t k = 0; k < per_cell; ++k) ASSERT_NEAR(mid.w[k], 0.5 * (at_zero.w[k] + top.w[k]), 1e-12);
   EXPECT_THROW(table.lookup(std::nan(""), 0.5), isd::Error);
   EXPECT_THROW(table.lookup(0.1, 0.0), isd::Error);
+}
+
+// End to end through the lookup, as the GPU pass uses it: off-grid kernels (including below
+// sigma_min and at aspect 1) against brute-force quadrature. Bilinear interpolation on this
+// 32 x 16 grid measures 2.1e-3 of the integral at worst; 1e-2 still fails for any indexing or
+// layout mistake, which costs O(10%) or more.
+TEST(DecompositionTable, LookupIntegralMatchesBruteForceOffGrid) {
+  DecompositionTableParams params;
+  params.lmax = 5;
+  params.sigma_count = 32;
+  params.aspect_count = 16;
+  const DecompositionTable table = buildDecompositionTable(params, 2);
+  ShCoefficientsRGB env(5, Window::kNone);
+  for (int l = 0; l <= 5; ++l)
+    for (int k = -l; k <= l; ++k)
+      for (int c = 0; c < 3; ++c) env.rgb[shIndex(l, k)][c] = l == 0 ? 3.0 : std::sin(1.0 + 0.7 * k + 1.3 * l + c) / (1.0 + l);
+  const double mean = 3.0 / std::sqrt(4.0 * 3.141592653589793);
+  for (double sigma : {0.003, 0.013, 0.07, 0.33, 0.9, 1.5})
+    for (double aspect : {0.07, 0.4, 0.77, 1.0}) {
+      const Rotation rotation = rotationFromCentreAndMajor({std::cos(7 * sigma), std::sin(3 * aspect), 0.4}, {0.3, 1.0, std::cos(sigma)});
+      const auto looked_up = isdIntegral(table.lookup(sigma, aspect), table.directions, env, rotation);
+      const auto truth = bruteForceIntegral({sigma, sigma * aspect}, rotation, env);
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(looked_up[c], truth[c], 1e-2 * std::max(std::abs(truth[c]), mean)) << sigma << " " << aspect;
+    }
 }
 
 TEST(DecompositionTable, SerialisationRoundTripsAndRejectsDamage) {
