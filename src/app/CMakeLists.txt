@@ -1,4 +1,4 @@
-set(ISD_APP_SOURCES main.cpp args.cpp)
+set(ISD_APP_SOURCES main.cpp args.cpp cmd_metrics.cpp)
 if(TARGET isd_content)
   list(APPEND ISD_APP_SOURCES cmd_make_assets.cpp)
 endif()

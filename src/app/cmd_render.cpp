@@ -90,8 +90,10 @@ void writeAovs(const std::filesystem::path& dir, const render::KernelImages& ker
   io::writeExr(dir / "normal_dy.exr", kernel.normal_dy);
   io::writeExr(dir / "reflected.exr", kernel.reflected);
   io::writeExr(dir / "major_axis.exr", kernel.major_axis);
+  io::writeExr(dir / "interior_mirror.exr", kernel.interior_mirror);
+  io::writePng(dir / "interior_mirror.png", kernel.interior_mirror, 100.0f);  // 1 -> white
   std::printf("wrote AOVs to %s: sigmas.exr (R sigma_major, G sigma_minor, B anisotropy, radians), "
-              "normal_dx.exr, normal_dy.exr, reflected.exr, major_axis.exr\n",
+              "normal_dx.exr, normal_dy.exr, reflected.exr, major_axis.exr, interior_mirror.exr\n",
               dir.string().c_str());
 }
 

@@ -13,5 +13,6 @@ int runRender(const Words& words);   // cmd_render.cpp (needs Vulkan)
 int runSh(const Words& words);       // src/sh_cli: `isd sh project|reconstruct`
 int runStress(const Words& words);   // src/sh_cli: `isd stress`
 int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the default scene and envmap
+int runMetrics(const Words& words);     // cmd_metrics.cpp: image error against a reference
 
 }  // namespace isd::app

@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "  sh            spherical-harmonic tools: `isd sh project`, `isd sh reconstruct`\n"
     "  stress        numerical-stability report of the ISD math core\n"
     "  make-assets   write the built-in default scene (.glb) and envmap (.exr)\n"
+    "  metrics       error of an image against a reference (RMSE, PSNR), as JSON\n"
     "run `isd <command> --help` for the options of one command\n";
 
 struct Command {
@@ -27,6 +28,7 @@ constexpr Command kCommands[] = {
     {"sh", isd::app::runSh},
     {"stress", isd::app::runStress},
     {"make-assets", isd::app::runMakeAssets},
+    {"metrics", isd::app::runMetrics},
 };
 
 }  // namespace

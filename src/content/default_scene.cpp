@@ -71,15 +71,18 @@ std::vector<uint8_t> makeDefaultSceneGlb() {
                          glm::angleAxis(glm::radians(65.0f), glm::vec3(1, 0, 0));
   scene.addNode("torus", torus, {0.6f, -0.15f, 0.2f}, tilt);
 
-  // Floor ripples: 0.3-unit concentric waves (slopes up to ~14 degrees) plus a 0.125-unit crossed
-  // ripple (~12 degrees), sampled 4 vertices per fine wavelength (192 cells over 6 units: 74k
-  // triangles, which keeps 16x16 supersampling affordable on lavapipe).
+  // Floor ripples: 0.6-unit concentric waves (slopes up to ~17 degrees) plus a 0.35-unit crossed
+  // ripple (~10 degrees), 11 vertices per fine wavelength (192 cells over 6 units: 74k triangles,
+  // which keeps 16x16 supersampling affordable on lavapipe). At 640x480 the fine ripple spans >= 6
+  // pixels even at the far edge, so the surface is resolved while its reflection still turns by
+  // up to ~20 degrees per pixel there: reflection aliasing, which ISD filters, rather than
+  // sub-pixel geometry, which no reflection filter can recover (docs/results.md).
   RippleWaves waves;
   waves.centre = {0.4f, 0.6f};
-  waves.radial_amplitude = 0.012f;
-  waves.radial_wavelength = 0.3f;
-  waves.fine_amplitude = 0.004f;
-  waves.fine_wavelength = 0.125f;
+  waves.radial_amplitude = 0.028f;
+  waves.radial_wavelength = 0.6f;
+  waves.fine_amplitude = 0.0095f;
+  waves.fine_wavelength = 0.35f;
   const int floor = scene.addMesh(
       "rippled_floor", makeRippledSurface(kDefaultSceneHalfExtent, kFloorHeight, 192, waves), blue);
   scene.addNode("rippled_floor", floor, {0.0f, 0.0f, 0.0f});

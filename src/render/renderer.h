@@ -70,6 +70,9 @@ struct KernelImages {
   ImageRGB sigmas;       // (sigma_major, sigma_minor, sigma_minor / sigma_major), radians
   ImageRGB normal_dx;    // dn/dx
   ImageRGB normal_dy;    // dn/dy
+  // 1 where the pixel and its 8 neighbours are all mirror pixels of the same surface (where ISD
+  // filters reflections rather than geometric edges), else 0.
+  ImageRGB interior_mirror;
 };
 
 class Renderer {
