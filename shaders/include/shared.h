@@ -115,6 +115,22 @@ ISD_STRUCT(IsdParams) {
   ivec4 size;   // x = width, y = height
 };
 
+// Tonemap and FXAA passes (set 0).
+ISD_CONST(int, kBindingTonemapInput, 0);   // linear HDR, storage image
+ISD_CONST(int, kBindingTonemapOutput, 1);  // display-encoded rgb, a = luma of the display rgb
+ISD_CONST(int, kBindingFxaaInput, 0);      // sampler2D of the tonemap output (bilinear, clamp)
+ISD_CONST(int, kBindingFxaaOutput, 1);     // display-encoded rgb
+
+ISD_STRUCT(TonemapPush) {
+  vec4 exposure;  // x = exposure
+};
+
+// FXAA 3.11 quality path knobs (background §6; defaults of preset 12).
+ISD_STRUCT(FxaaPush) {
+  vec4 knobs;   // x = subpix, y = edge_threshold, z = edge_threshold_min
+  ivec4 shape;  // x = width, y = height, z = preset (12 or 39)
+};
+
 // Shading pass push constants: one sub-pixel sample of a pixel (SSAA records N x N of them in one
 // command buffer, so per-sample values cannot live in the uniform buffer).
 ISD_STRUCT(ShadePush) {

@@ -37,6 +37,8 @@ constexpr const char* kRenderHelp =
     "                               ssaa: N x N sub-pixel samples, box filter (see --ssaa);\n"
     "                               isd: the reflection integrated over the pixel's footprint (default)\n"
     "  --ssaa N                     samples per axis for --method ssaa (1..32, default 4; 16 is the reference)\n"
+    "  --method fxaa|isd+fxaa|ssaa+fxaa  FXAA 3.11 (quality path) after the tonemap, alone or after a method\n"
+    "  --fxaa-preset 12|39          FXAA preset (default 12; 39 is extreme quality)\n"
     "  --env-mode sh|full           sh: every method sees the windowed band-limited E_L (default);\n"
     "                               full: the original envmap, bilinear (none and ssaa only)\n"
     "  --lmax L                     SH degree of E_L (1..40, default 15)\n"
@@ -56,8 +58,23 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 render::FrameRequest parseMethod(const Args& args) {
-  const std::string method = args.getString("method", "isd");
+  std::string method = args.getString("method", "isd");
   render::FrameRequest request;
+  const std::string fxaa_suffix = "+fxaa";
+  if (method == "fxaa") {
+    method = "none";
+    request.fxaa_preset = 12;
+  } else if (method.size() > fxaa_suffix.size() && method.ends_with(fxaa_suffix)) {
+    method = method.substr(0, method.size() - fxaa_suffix.size());
+    request.fxaa_preset = 12;
+  }
+  if (request.fxaa_preset != 0) {
+    request.fxaa_preset = args.getInt("fxaa-preset", 12);
+    if (request.fxaa_preset != 12 && request.fxaa_preset != 39)
+      throw Error(ExitCode::kUsage, "--fxaa-preset must be 12 or 39");
+  } else if (args.has("fxaa-preset")) {
+    throw Error(ExitCode::kUsage, "--fxaa-preset goes with --method fxaa or METHOD+fxaa");
+  }
   if (method == "none") {
     request.method = render::Method::kNone;
   } else if (method == "isd") {
@@ -68,20 +85,20 @@ render::FrameRequest parseMethod(const Args& args) {
     if (request.ssaa < 1 || request.ssaa > render::kMaxSsaa)
       throw Error(ExitCode::kUsage, "--ssaa must be in 1.." + std::to_string(render::kMaxSsaa));
   } else {
-    throw Error(ExitCode::kUsage, "--method '" + method + "' is not known (available: none, ssaa, isd)");
+    throw Error(ExitCode::kUsage, "--method '" + args.getString("method", "") +
+                                      "' is not known (available: none, ssaa, isd, fxaa, isd+fxaa, ssaa+fxaa)");
   }
   if (args.has("ssaa") && request.method != render::Method::kSsaa)
     throw Error(ExitCode::kUsage, "--ssaa goes with --method ssaa");
   return request;
 }
 
-const char* methodName(render::Method method) {
-  switch (method) {
-    case render::Method::kNone: return "none";
-    case render::Method::kSsaa: return "ssaa";
-    case render::Method::kIsd: return "isd";
-  }
-  return "?";
+std::string methodName(const render::FrameRequest& request) {
+  std::string name = request.method == render::Method::kNone ? "none"
+                     : request.method == render::Method::kSsaa ? "ssaa"
+                                                               : "isd";
+  if (request.fxaa_preset != 0) name += "+fxaa" + std::to_string(request.fxaa_preset);
+  return name;
 }
 
 void writeAovs(const std::filesystem::path& dir, const render::KernelImages& kernel) {
@@ -162,6 +179,8 @@ int runRender(const Words& words) {
   settings.height = height;
   settings.mirror_mode = mirror == "all" ? shared::kMirrorAll : shared::kMirrorMetallic;
   settings.irradiance_sh = inputs.irradiance_sh;
+  settings.fxaa = request.fxaa_preset != 0;
+  settings.exposure = static_cast<float>(exposure);
   const ImageRGB* shading_envmap = &inputs.envmap;
   render::BandLimitedEnv band_limited;
   if (env_mode == "sh") {
@@ -210,12 +229,12 @@ int runRender(const Words& words) {
   if (png_path) io::writePng(*png_path, image, static_cast<float>(exposure));
   if (args.has("aov")) writeAovs(*args.get("aov"), renderer.readKernelImages());
   std::printf("rendered %dx%d, method %s: load %.1f ms, GPU setup %.1f ms, frame %.1f ms%s", width, height,
-              methodName(request.method), load_ms, setup_ms, median.frame_ms, frames > 1 ? " (median)" : "");
+              methodName(request).c_str(), load_ms, setup_ms, median.frame_ms, frames > 1 ? " (median)" : "");
   if (request.method == render::Method::kSsaa)
     std::printf(" (%d samples)\n", request.ssaa * request.ssaa);
   else
-    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f ms)\n", median.gbuffer_ms, median.shade_ms,
-                median.curvature_ms, median.isd_ms);
+    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f, FXAA %.1f ms)\n", median.gbuffer_ms,
+                median.shade_ms, median.curvature_ms, median.isd_ms, median.fxaa_ms);
   if (request.method == render::Method::kIsd)
     std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",
                 median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);

@@ -34,7 +34,8 @@ constexpr VkDescriptorSetLayoutBinding computeBinding(int binding, VkDescriptorT
   return {static_cast<uint32_t>(binding), type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
 }
 
-// A barrier between two compute passes: earlier shader writes visible to later shader reads/writes.
+// A barrier between two compute passes: earlier shader writes visible to later shader reads/writes
+// (and earlier transfers done before later writes).
 void computeToComputeBarrier(VkCommandBuffer cmd);
 
 }  // namespace isd::render

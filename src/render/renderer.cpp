@@ -44,6 +44,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
                           gpu::Buffer::Memory::kHostVisible);
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
   shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_);
+  if (settings.fxaa) fxaa_ = std::make_unique<FxaaPass>(context, output_, settings.exposure);
   if (settings.isd) {
     curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height);
     isd_ = std::make_unique<IsdPass>(context, *gbuffer_, *curvature_, output_, settings.isd->table,
@@ -128,7 +129,15 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
     }
     local.frame_ms = local.gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
   }
-  ImageRGB image = readBack(local);
+  if (request.fxaa_preset != 0) {
+    if (!fxaa_) throw Error(ExitCode::kInternal, "the renderer was configured without FXAA");
+    local.fxaa_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      computeToComputeBarrier(cmd);
+      fxaa_->record(cmd, request.fxaa_preset);
+    });
+    local.frame_ms += local.fxaa_ms;
+  }
+  ImageRGB image = readBack(local, request.fxaa_preset != 0);
   if (timings) *timings = local;
   context_.checkValidation("rendering");
   return image;
@@ -172,12 +181,15 @@ KernelImages Renderer::readKernelImages() {
   return images;
 }
 
-ImageRGB Renderer::readBack(FrameTimings& timings) {
+ImageRGB Renderer::readBack(FrameTimings& timings, bool display_encoded) {
   auto start = std::chrono::steady_clock::now();
-  std::vector<float> rgba = gpu::downloadRgba32f(context_, output_, VK_IMAGE_LAYOUT_GENERAL);
+  std::vector<float> rgba =
+      gpu::downloadRgba32f(context_, display_encoded ? fxaa_->output() : output_, VK_IMAGE_LAYOUT_GENERAL);
   ImageRGB image(settings_.width, settings_.height);
   for (size_t i = 0, n = static_cast<size_t>(settings_.width) * settings_.height; i < n; ++i)
-    for (int c = 0; c < 3; ++c) image.texels[3 * i + c] = rgba[4 * i + c];
+    for (int c = 0; c < 3; ++c)
+      image.texels[3 * i + c] =
+          display_encoded ? inverseTonemapChannel(rgba[4 * i + c], settings_.exposure) : rgba[4 * i + c];
   timings.readback_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return image;

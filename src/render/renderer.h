@@ -16,6 +16,7 @@
 #include "render/camera_setup.h"
 #include "render/curvature_pass.h"
 #include "render/envmap_texture.h"
+#include "render/fxaa_pass.h"
 #include "render/gbuffer_pass.h"
 #include "render/gpu_scene.h"
 #include "render/isd_pass.h"
@@ -39,6 +40,8 @@ struct RenderSettings {
   // Band 0-2 SH of the envmap convolved with the clamped cosine / pi (for diffuse surfaces).
   std::array<glm::vec3, 9> irradiance_sh{};
   std::optional<IsdSetup> isd;  // set to enable Method::kIsd (builds the curvature and ISD passes)
+  bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
+  float exposure = 1.0f;        // the display transform FXAA runs after
 };
 
 enum class Method { kNone, kSsaa, kIsd };
@@ -46,6 +49,7 @@ enum class Method { kNone, kSsaa, kIsd };
 struct FrameRequest {
   Method method = Method::kNone;
   int ssaa = 1;  // N for N x N supersampling (box filter, sample centres of an N x N grid)
+  int fxaa_preset = 0;  // 0: no FXAA; 12 or 39: FXAA 3.11 quality preset after the method
 };
 
 struct FrameTimings {
@@ -53,6 +57,7 @@ struct FrameTimings {
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
   double isd_ms = 0;        // isd
+  double fxaa_ms = 0;       // tonemap + FXAA
   double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
   IsdPathCounts isd_paths;  // isd
@@ -89,7 +94,8 @@ class Renderer {
   void writeUniforms(const CameraFrame& camera);
   void recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
                     bool accumulate) const;
-  ImageRGB readBack(FrameTimings& timings);
+  // FXAA's output is display-encoded; it is mapped back to linear so every method's image is linear.
+  ImageRGB readBack(FrameTimings& timings, bool display_encoded);
 
   gpu::Context& context_;
   RenderSettings settings_;
@@ -101,6 +107,7 @@ class Renderer {
   std::unique_ptr<ShadePass> shade_;
   std::unique_ptr<CurvaturePass> curvature_;
   std::unique_ptr<IsdPass> isd_;
+  std::unique_ptr<FxaaPass> fxaa_;
 };
 
 // Checks a requested resolution against the documented limit (16384) and the device's limits;
