@@ -27,3 +27,12 @@ if(ISD_WITH_VULKAN)
     endif()
   endforeach()
 endif()
+
+# CI's smoke run of the benchmark (bench/benchmark.py --quick, < 1 minute here): it renders the
+# default scene with a few methods and checks that the SSAA ladder converges and ISD beats the
+# plain lookup. Debian's python3 (numpy, matplotlib) is used; FLIP needs the PyPI package and is
+# skipped without it.
+if(ISD_WITH_VULKAN AND EXISTS /usr/bin/python3)
+  add_test(NAME BenchmarkQuick COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/benchmark.py --quick)
+  set_tests_properties(BenchmarkQuick PROPERTIES TIMEOUT 600 ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1")
+endif()

@@ -119,7 +119,8 @@ void writeAovs(const std::filesystem::path& dir, const render::KernelImages& ker
 int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
-             "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames"},
+             "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
+             "fxaa-preset"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);

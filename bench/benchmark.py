@@ -1,0 +1,261 @@
+#!/usr/bin/env python3
+"""Run time against error for every antialiasing method, regenerating docs/results.md.
+
+Drives build/isd: renders every method per scene, takes the median frame time that `isd render
+--frames N` prints, errors against the 16x16 reference from `isd metrics` (RMSE linear, PSNR after
+the fixed tonemap) and mean FLIP (NVIDIA flip-evaluator, LDR, on the tonemapped PNGs), over all
+pixels and over interior mirror pixels (mask from ISD's AOV). `--env-mode sh` (default) gives every
+method the same windowed E_15, isolating filtering; `--env-mode full` compares none/FXAA/SSAA on
+the full envmap against the full-envmap reference. Writes docs/results.md, docs/images/*, and
+out/bench/results.{json,csv}. Run: build/bench-venv/bin/python bench/benchmark.py [--quick]
+(see README); --quick (default scene, 240x180, few methods) is CI's smoke test.
+"""
+import argparse
+import datetime
+import json
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.image as mpimg
+import matplotlib.pyplot as plt
+try:
+    import flip_evaluator
+except ImportError:  # CI's smoke run without the PyPI package: FLIP columns are left empty
+    flip_evaluator = None
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ISD = os.path.join(ROOT, "build", "isd")
+OUT = os.path.join(ROOT, "out", "bench")
+DOCS = os.path.join(ROOT, "docs")
+SHARED = os.path.join(os.path.dirname(ROOT), "shared", "assets")
+
+# (label, frames) per method; the reference is last so everything else can be compared to it.
+METHODS = [("none", ["--method", "none"], 5),
+           ("fxaa12", ["--method", "fxaa", "--fxaa-preset", "12"], 5),
+           ("fxaa39", ["--method", "fxaa", "--fxaa-preset", "39"], 5),
+           ("ssaa2", ["--method", "ssaa", "--ssaa", "2"], 5),
+           ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 3), ("ssaa8", ["--method", "ssaa", "--ssaa", "8"], 1),
+           ("isd15+fxaa12", ["--method", "isd+fxaa", "--lmax", "15"], 5),
+           ("isd15", ["--method", "isd", "--lmax", "15"], 5)]
+QUICK_METHODS = ["none", "fxaa12", "ssaa2", "ssaa4", "isd15"]
+REFERENCE = ("ssaa16", ["--method", "ssaa", "--ssaa", "16"], 1)
+CONVERGENCE = ("ssaa32", ["--method", "ssaa", "--ssaa", "32"], 1)
+
+
+def scenes(quick):
+    yield "default", [], True
+    if quick or not os.path.isdir(SHARED):
+        return
+    for name, scene, env in [("PicaPicaRobot + studio_small_03", "scenes/PicaPicaRobot/scene.gltf", "envmaps/studio_small_03_1k.hdr"),
+                             ("Suzanne + venice_sunset", "scenes/Suzanne/suzi.glb", "envmaps/venice_sunset_1k.hdr"),
+                             ("teapot + st_fagans_interior", "scenes/teapot/teapot.gltf", "envmaps/st_fagans_interior_1k.hdr")]:
+        yield name, ["--scene", os.path.join(SHARED, scene), "--env", os.path.join(SHARED, env)], False
+
+
+def render(tag, scene_args, method_args, frames, width, height, extra=()):
+    exr, png = os.path.join(OUT, tag + ".exr"), os.path.join(OUT, tag + ".png")
+    cmd = [ISD, "render", *scene_args, *method_args, "--width", str(width), "--height", str(height), "--out", exr,
+           "--png", png, "--frames", str(frames), *extra]
+    print("  " + tag, flush=True)
+    text = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    ms = float(re.search(r"frame ([0-9.]+) ms", text).group(1))
+    return exr, png, ms, text
+
+
+def metrics(reference_exr, exr, mask_exr):
+    out = subprocess.run([ISD, "metrics", "--reference", reference_exr, "--image", exr, "--mask", mask_exr],
+                         check=True, capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+def flip(reference_png, png, mask):
+    if flip_evaluator is None:
+        return float("nan"), float("nan"), None
+    error_map, mean, _ = flip_evaluator.evaluate(reference_png, png, "LDR", applyMagma=False)
+    error_map = np.squeeze(error_map)
+    return float(mean), float(error_map[mask].mean()), error_map
+
+
+def pareto(rows, key):
+    """Labels of the rows no other row beats on both time and error (`key`, lower is better)."""
+    front = []
+    for row in rows:
+        dominated = any(o["ms"] <= row["ms"] and o[key] <= row[key] and (o["ms"] < row["ms"] or o[key] < row[key])
+                        for o in rows if o is not row)
+        if not dominated:
+            front.append(row["method"])
+    return front
+
+
+def run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence):
+    print(f"scene {index + 1}: {name} (--env-mode {env_mode})", flush=True)
+    prefix = f"{env_mode}{index}_"
+    mode_args = ["--env-mode", env_mode]
+    ref_exr, ref_png, ref_ms, text = render(prefix + REFERENCE[0], scene_args + mode_args, REFERENCE[1], REFERENCE[2],
+                                            width, height)
+    device = re.search(r"Vulkan device: (.*)", text).group(1)
+    # The interior-mirror mask comes from ISD's AOV (the G-buffer is the same in both env modes).
+    render(prefix + "isd_aov", scene_args, ["--method", "isd", "--lmax", "15"], 1, width, height,
+           ["--aov", os.path.join(OUT, prefix + "aov")])
+    mask_exr = os.path.join(OUT, prefix + "aov", "interior_mirror.exr")
+    mask = mpimg.imread(os.path.join(OUT, prefix + "aov", "interior_mirror.png"))[..., 0] > 0.5
+    rows, paths = [], ""
+    ladder = [m for m in methods if env_mode == "sh" or not m[0].startswith("isd")]
+    if convergence:
+        ladder = ladder + [CONVERGENCE]
+    for label, method_args, frames in ladder:
+        exr, png, ms, text = render(prefix + label, scene_args + mode_args, method_args, frames, width, height)
+        m = metrics(ref_exr, exr, mask_exr)
+        flip_all, flip_mask, error_map = flip(ref_png, png, mask)
+        rows.append(dict(method=label, ms=ms, flip=flip_all, flip_mask=flip_mask, **m))
+        if label == "isd15":
+            paths = re.search(r"ISD paths: (.*)", text).group(1)
+            if error_map is not None:
+                mpimg.imsave(os.path.join(DOCS, "images", f"{prefix}isd_flip_error.png"), error_map, cmap="magma",
+                             vmin=0, vmax=1)
+    labels = [label for label, _, _ in ladder if label != CONVERGENCE[0]] + [REFERENCE[0]]
+    crops(prefix, labels, width, height)
+    comparable = [r for r in rows if r["method"] != CONVERGENCE[0]]
+    return dict(name=name, env_mode=env_mode, reference_ms=ref_ms, rows=rows, prefix=prefix, paths=paths,
+                mask_pixels=int(mask.sum()), device=device,
+                pareto_rmse=pareto(comparable, "rmse_linear_mask"), pareto_flip=pareto(comparable, "flip_mask"))
+
+
+def plot(results, quick):
+    """Log time against error per scene: the SSAA ladder as a curve, other methods as points."""
+    fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), squeeze=False)
+    for ax, result in zip(axes[0], results):
+        rows = [r for r in result["rows"] if r["method"] != CONVERGENCE[0]]
+        key = "flip_mask" if not np.isnan(rows[0]["flip_mask"]) else "rmse_linear_mask"
+        ladder = [r for r in rows if r["method"].startswith("ssaa")]
+        ladder = [dict(method="ssaa1", ms=rows[0]["ms"], **{key: rows[0][key]})] + ladder  # none == ssaa 1x1
+        ax.plot([r["ms"] for r in ladder], [r[key] for r in ladder], "o-", color="grey", label="SSAA NxN")
+        for r in ladder:
+            ax.annotate(r["method"].replace("ssaa", ""), (r["ms"], r[key]), fontsize=7)
+        for r in rows:
+            if not r["method"].startswith("ssaa"):
+                ax.plot(r["ms"], r[key], "s", label=r["method"])
+        ax.set_xscale("log")
+        ax.set_xlabel("frame time (ms, log)")
+        ax.set_ylabel("mean FLIP, interior mirror" if key == "flip_mask" else "RMSE, interior mirror")
+        ax.set_title(f"{result['name']} ({result['env_mode']})", fontsize=9)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(DOCS, "images", "time_vs_error" + ("_quick" if quick else "") + ".png"), dpi=80)
+    plt.close(fig)
+
+
+def smoke_checks(results):
+    """What the CI smoke run asserts: the ladder converges and ISD beats the plain lookup."""
+    failures = []
+    for result in results:
+        by_method = {row["method"]: row for row in result["rows"]}
+        ladder = [by_method[m]["rmse_linear_mask"] for m in ("none", "ssaa2", "ssaa4")]
+        if not ladder[0] > ladder[1] > ladder[2]:
+            failures.append(f"{result['env_mode']}: SSAA error does not fall along the ladder: {ladder}")
+        if "isd15" in by_method and not by_method["isd15"]["rmse_linear_mask"] < by_method["none"]["rmse_linear_mask"]:
+            failures.append(f"{result['env_mode']}: ISD's interior error is not below the plain lookup's")
+    for failure in failures:
+        print("FAILED: " + failure)
+    print("benchmark smoke checks: " + ("failed" if failures else "passed"))
+    return 1 if failures else 0
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--quick", action="store_true", help="default scene only, 240x180, few methods (CI)")
+    parser.add_argument("--default-only", action="store_true", help="default scene only, full size")
+    parser.add_argument("--env-modes", default="sh,full", help="comma-separated: sh, full")
+    args = parser.parse_args()
+    width, height = (240, 180) if args.quick else (640, 480)
+    global DOCS
+    if args.quick:  # the smoke run writes nothing into the source tree
+        DOCS = OUT
+    methods = [m for m in METHODS if not args.quick or m[0] in QUICK_METHODS]
+    os.makedirs(OUT, exist_ok=True)
+    os.makedirs(os.path.join(DOCS, "images"), exist_ok=True)
+    results = []
+    for env_mode in args.env_modes.split(","):
+        for index, (name, scene_args, is_default) in enumerate(scenes(args.quick or args.default_only)):
+            convergence = is_default and env_mode == "sh" and not (args.quick or args.default_only)
+            results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence))
+    with open(os.path.join(OUT, "results.json"), "w") as out:
+        json.dump(dict(width=width, height=height, results=results), out, indent=1)
+    with open(os.path.join(OUT, "results.csv"), "w") as out:
+        out.write("scene,env_mode,method,frame_ms,rmse_all,rmse_mirror,psnr_all,psnr_mirror,flip_all,flip_mirror\n")
+        for r in results:
+            for row in r["rows"]:
+                out.write(f"{r['name']},{r['env_mode']},{row['method']},{row['ms']:.2f},{row['rmse_linear']:.6g},"
+                          f"{row['rmse_linear_mask']:.6g},{row['psnr_tonemapped']:.4g},{row['psnr_tonemapped_mask']:.4g},"
+                          f"{row['flip']:.5g},{row['flip_mask']:.5g}\n")
+    plot(results, args.quick)
+    if args.quick:
+        print(open(os.path.join(OUT, "results.csv")).read())
+        return smoke_checks(results)
+    write_report(results, results[0]["device"], width, height)
+    return 0
+
+
+def crops(prefix, labels, width, height):
+    """A grid of zoomed crops (rows: regions, columns: methods)."""
+    images = {label: mpimg.imread(os.path.join(OUT, prefix + label + ".png")) for label in labels}
+    regions = [(0.05, 0.55), (0.40, 0.30), (0.62, 0.45)]  # (x, y) fractions of the top-left corner
+    cw, ch = width // 8, height // 8
+    fig, axes = plt.subplots(len(regions), len(labels), figsize=(2 * len(labels), 1.6 * len(regions)))
+    for r, (fx, fy) in enumerate(regions):
+        x0, y0 = int(fx * width), int(fy * height)
+        for c, label in enumerate(labels):
+            ax = axes[r][c]
+            ax.imshow(images[label][y0:y0 + ch, x0:x0 + cw], interpolation="nearest")
+            ax.set_xticks([]), ax.set_yticks([])
+            if r == 0:
+                ax.set_title(label, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(DOCS, "images", prefix + "crops.png"), dpi=80)
+    plt.close(fig)
+    mpimg.imsave(os.path.join(DOCS, "images", prefix + "reference.png"), images[labels[-1]])
+
+
+def write_report(results, device, width, height):
+    lines = ["# Results: run time against error", "",
+             f"Generated by `bench/benchmark.py` on {datetime.date.today()} at {width}x{height}, device "
+             f"**{device}** (a CPU Vulkan driver on a shared 2-core machine: absolute times are CPU times; "
+             "same-run ratios are the figures to read). With `--env-mode sh` every method sees the same "
+             "Hann-windowed E_15, so the comparison isolates filtering (the paper's setting); with "
+             "`--env-mode full` the full envmap is sampled and the reference is SSAA 16x16 of it (ISD, "
+             "an SH method, is left out there). Errors are against SSAA 16x16 (box filter); *mirror* "
+             "columns are interior mirror pixels (pixel and its 8 neighbours on the same mirror surface). "
+             "FLIP is NVIDIA's LDR-FLIP (flip-evaluator 1.7, 67 ppd) on the tonemapped PNGs; RMSE is "
+             "linear HDR; PSNR is after the fixed tonemap. Times are medians of several frames (1 frame "
+             "for SSAA 8x8 and above) and include every pass of the method (G-buffer included).", "",
+             "![time against error](images/time_vs_error.png)", ""]
+    for result in results:
+        ref = result["reference_ms"]
+        lines += [f"## {result['name']}, `--env-mode {result['env_mode']}`", "",
+                  f"SSAA 16x16 reference: {ref:.0f} ms. Interior mirror pixels: {result['mask_pixels']}."
+                  + (f" ISD paths: {result['paths']}." if result["paths"] else ""), "",
+                  "| method | frame ms | / SSAA16 time | RMSE all | RMSE mirror | PSNR all dB | PSNR mirror dB | FLIP all | FLIP mirror |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        for row in result["rows"]:
+            lines.append(f"| {row['method']} | {row['ms']:.1f} | {row['ms'] / ref:.3f} | {row['rmse_linear']:.5f} | "
+                         f"{row['rmse_linear_mask']:.5f} | {row['psnr_tonemapped']:.2f} | {row['psnr_tonemapped_mask']:.2f} | "
+                         f"{row['flip']:.4f} | {row['flip_mask']:.4f} |")
+        lines += ["", f"Pareto front (time against interior-mirror error): RMSE: {', '.join(result['pareto_rmse'])}; "
+                  f"FLIP: {', '.join(result['pareto_flip'])}.", "",
+                  f"![crops]({'images/' + result['prefix'] + 'crops.png'})", ""]
+        if result["paths"]:
+            lines += ["Where ISD's error is largest (LDR-FLIP of ISD against the reference, black 0 to yellow 1):", "",
+                      f"![isd error]({'images/' + result['prefix'] + 'isd_flip_error.png'})", ""]
+    lines += open(os.path.join(DOCS, "results_notes.md")).read().splitlines()
+    with open(os.path.join(DOCS, "results.md"), "w") as out:
+        out.write("\n".join(lines) + "\n")
+    print("wrote docs/results.md, out/bench/results.json and results.csv")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
