@@ -128,8 +128,12 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
 
 def plot(results, quick):
     """Log time against error per scene: the SSAA ladder as a curve, other methods as points."""
-    fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), squeeze=False)
-    for ax, result in zip(axes[0], results):
+    columns = min(4, len(results))
+    rows_count = (len(results) + columns - 1) // columns
+    fig, axes = plt.subplots(rows_count, columns, figsize=(4.2 * columns, 3.6 * rows_count), squeeze=False)
+    for ax in axes.flat[len(results):]:
+        ax.axis("off")
+    for ax, result in zip(axes.flat, results):
         rows = [r for r in result["rows"] if r["method"] != CONVERGENCE[0]]
         key = "flip_mask" if not np.isnan(rows[0]["flip_mask"]) else "rmse_linear_mask"
         ladder = [r for r in rows if r["method"].startswith("ssaa")]
