@@ -38,11 +38,12 @@ SHARED = os.path.join(os.path.dirname(ROOT), "shared", "assets")
 METHODS = [("none", ["--method", "none"], 5),
            ("fxaa12", ["--method", "fxaa", "--fxaa-preset", "12"], 5),
            ("fxaa39", ["--method", "fxaa", "--fxaa-preset", "39"], 5),
+           ("cubemap", ["--method", "cubemap"], 5),
            ("ssaa2", ["--method", "ssaa", "--ssaa", "2"], 5),
            ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 3), ("ssaa8", ["--method", "ssaa", "--ssaa", "8"], 1),
            ("isd15+fxaa12", ["--method", "isd+fxaa", "--lmax", "15"], 5),
            ("isd15", ["--method", "isd", "--lmax", "15"], 5)]
-QUICK_METHODS = ["none", "fxaa12", "ssaa2", "ssaa4", "isd15"]
+QUICK_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15"]
 REFERENCE = ("ssaa16", ["--method", "ssaa", "--ssaa", "16"], 1)
 CONVERGENCE = ("ssaa32", ["--method", "ssaa", "--ssaa", "32"], 1)
 

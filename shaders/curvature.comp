@@ -21,6 +21,8 @@ layout(set = 0, binding = kBindingKernelAxis, rgba32f) uniform writeonly image2D
 layout(set = 0, binding = kBindingKernelMajor, rgba32f) uniform writeonly image2D kernel_major;
 layout(set = 0, binding = kBindingNormalDx, rgba32f) uniform writeonly image2D normal_dx;
 layout(set = 0, binding = kBindingNormalDy, rgba32f) uniform writeonly image2D normal_dy;
+layout(set = 0, binding = kBindingReflectionDx, rgba32f) uniform writeonly image2D reflection_dx;
+layout(set = 0, binding = kBindingReflectionDy, rgba32f) uniform writeonly image2D reflection_dy;
 
 struct AxisDifference {
   vec3 dp;
@@ -71,6 +73,8 @@ void main() {
     imageStore(kernel_major, pixel, vec4(0.0));
     imageStore(normal_dx, pixel, vec4(0.0));
     imageStore(normal_dy, pixel, vec4(0.0));
+    imageStore(reflection_dx, pixel, vec4(0.0));
+    imageStore(reflection_dy, pixel, vec4(0.0));
     return;
   }
   vec3 normal = imageLoad(gbuffer_normal, pixel).xyz;
@@ -88,4 +92,6 @@ void main() {
   imageStore(kernel_major, pixel, vec4(f.major_axis, f.sigma_minor));
   imageStore(normal_dx, pixel, vec4(along_x.dn, along_x.usable ? 1.0 : 0.0));
   imageStore(normal_dy, pixel, vec4(along_y.dn, along_y.usable ? 1.0 : 0.0));
+  imageStore(reflection_dx, pixel, vec4(dr_dx, 0.0));
+  imageStore(reflection_dy, pixel, vec4(dr_dy, 0.0));
 }

@@ -48,6 +48,8 @@ ISD_CONST(int, kBindingKernelAxis, 4);    // out: xyz = reflected direction r, w
 ISD_CONST(int, kBindingKernelMajor, 5);   // out: xyz = major axis t (unit, orthogonal to r), w = sigma_minor
 ISD_CONST(int, kBindingNormalDx, 6);      // out: xyz = dn/dx per pixel, w = 1 if the x difference was usable
 ISD_CONST(int, kBindingNormalDy, 7);      // out: xyz = dn/dy per pixel, w = 1 if the y difference was usable
+ISD_CONST(int, kBindingReflectionDx, 8);  // out: xyz = dr/dx (reflection Jacobian column), for textureGrad
+ISD_CONST(int, kBindingReflectionDy, 9);  // out: xyz = dr/dy
 
 // Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
 // the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
@@ -114,6 +116,14 @@ ISD_STRUCT(IsdParams) {
   vec4 range;   // x = log_sigma_min, y = log_sigma_step, z = aspect_min, w = aspect_step
   ivec4 size;   // x = width, y = height
 };
+
+// Cube-map baseline pass (set 0): textureGrad with the analytic reflection derivatives.
+ISD_CONST(int, kBindingCubeReflection, 0);  // kernel axis image (r, and zero for non-mirror pixels)
+ISD_CONST(int, kBindingCubeDx, 1);
+ISD_CONST(int, kBindingCubeDy, 2);
+ISD_CONST(int, kBindingCubeAlbedo, 3);
+ISD_CONST(int, kBindingCubeMap, 4);
+ISD_CONST(int, kBindingCubeOutput, 5);
 
 // Tonemap and FXAA passes (set 0).
 ISD_CONST(int, kBindingTonemapInput, 0);   // linear HDR, storage image

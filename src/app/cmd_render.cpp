@@ -16,6 +16,7 @@
 #include "gpu/context.h"
 #include "io/image_write.h"
 #include "render/camera_setup.h"
+#include "render/envmap_sampling.h"
 #include "render/renderer.h"
 
 namespace isd::app {
@@ -35,7 +36,8 @@ constexpr const char* kRenderHelp =
     "  --exposure E                 tonemap exposure for the PNG (default 1)\n"
     "  --method none|ssaa|isd       none: one envmap lookup at the reflected ray per pixel;\n"
     "                               ssaa: N x N sub-pixel samples, box filter (see --ssaa);\n"
-    "                               isd: the reflection integrated over the pixel's footprint (default)\n"
+    "                               isd: the reflection integrated over the pixel's footprint (default);\n"
+    "                               cubemap: mip-mapped cube map, textureGrad with the analytic dr, 16x aniso\n"
     "  --ssaa N                     samples per axis for --method ssaa (1..32, default 4; 16 is the reference)\n"
     "  --method fxaa|isd+fxaa|ssaa+fxaa  FXAA 3.11 (quality path) after the tonemap, alone or after a method\n"
     "  --fxaa-preset 12|39          FXAA preset (default 12; 39 is extreme quality)\n"
@@ -79,6 +81,8 @@ render::FrameRequest parseMethod(const Args& args) {
     request.method = render::Method::kNone;
   } else if (method == "isd") {
     request.method = render::Method::kIsd;
+  } else if (method == "cubemap") {
+    request.method = render::Method::kCubemap;
   } else if (method == "ssaa") {
     request.method = render::Method::kSsaa;
     request.ssaa = args.getInt("ssaa", 4);
@@ -86,7 +90,7 @@ render::FrameRequest parseMethod(const Args& args) {
       throw Error(ExitCode::kUsage, "--ssaa must be in 1.." + std::to_string(render::kMaxSsaa));
   } else {
     throw Error(ExitCode::kUsage, "--method '" + args.getString("method", "") +
-                                      "' is not known (available: none, ssaa, isd, fxaa, isd+fxaa, ssaa+fxaa)");
+                                      "' is not known (available: none, ssaa, isd, cubemap, fxaa, and METHOD+fxaa)");
   }
   if (args.has("ssaa") && request.method != render::Method::kSsaa)
     throw Error(ExitCode::kUsage, "--ssaa goes with --method ssaa");
@@ -94,9 +98,10 @@ render::FrameRequest parseMethod(const Args& args) {
 }
 
 std::string methodName(const render::FrameRequest& request) {
-  std::string name = request.method == render::Method::kNone ? "none"
-                     : request.method == render::Method::kSsaa ? "ssaa"
-                                                               : "isd";
+  std::string name = request.method == render::Method::kNone      ? "none"
+                     : request.method == render::Method::kSsaa    ? "ssaa"
+                     : request.method == render::Method::kCubemap ? "cubemap"
+                                                                  : "isd";
   if (request.fxaa_preset != 0) name += "+fxaa" + std::to_string(request.fxaa_preset);
   return name;
 }
@@ -155,7 +160,7 @@ int runRender(const Words& words) {
   const std::string mirror = args.getString("mirror", "all");
   if (mirror != "all" && mirror != "metallic")
     throw Error(ExitCode::kUsage, "--mirror must be 'all' or 'metallic' (got '" + mirror + "')");
-  if (args.has("aov") && request.method != render::Method::kIsd)
+  if (args.has("aov") && request.method != render::Method::kIsd && request.method != render::Method::kCubemap)
     throw Error(ExitCode::kUsage, "--aov shows the ISD kernel: use it with --method isd");
 
   std::optional<std::filesystem::path> exr_path, png_path;
@@ -190,6 +195,20 @@ int runRender(const Words& words) {
     std::printf("E_L: lmax %d, window %s: projection %.1f ms, reconstruction %.1f ms\n", lmax,
                 sh::windowName(window), band_limited.project_ms, band_limited.reconstruct_ms);
   }
+  if (request.method == render::Method::kCubemap) {
+    auto bake_start = std::chrono::steady_clock::now();
+    // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
+    // §7); the full map keeps its own resolution (a quarter of its width per face edge).
+    int size = 1;
+    const int wanted = env_mode == "sh" ? std::max(64, 4 * (lmax + 1)) : std::max(64, inputs.envmap.width / 4);
+    while (size < wanted) size *= 2;
+    if (env_mode == "sh")
+      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::evaluateShAt(band_limited.coefficients, d); });
+    else
+      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::sampleEquirectBilinear(inputs.envmap, d); });
+    std::printf("cube map: %d^2 per face, %zu mips, baked in %.1f ms\n", size, settings.cubemap->levels.size(),
+                msSince(bake_start));
+  }
   if (request.method == render::Method::kIsd) {
     render::IsdTableTiming table_timing;
     settings.isd = render::makeIsdSetup(lmax, band_limited.coefficients,
@@ -214,6 +233,11 @@ int runRender(const Words& words) {
                     : ("generated and compiled in " + std::to_string(static_cast<int>(renderer.isdShaderGenerationMs())) +
                        " ms").c_str());
 
+  if (request.method == render::Method::kCubemap)
+    std::printf("cube map: %.0fx anisotropic filtering%s\n", renderer.cubemapAnisotropy(),
+                renderer.cubemapAnisotropy() == 1.0f && context.deviceName().find("llvmpipe") != std::string::npos
+                    ? " (off: llvmpipe's anisotropic cube filtering is wrong, docs/method.md)"
+                    : "");
   render::CameraFrame frame = render::makeCameraFrame(camera, width, height, nearPlaneFor(inputs.scene, camera));
   std::vector<render::FrameTimings> timings(frames);
   ImageRGB image;

@@ -1,5 +1,6 @@
 #include "gpu/image.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/error.h"
@@ -16,8 +17,8 @@ bool isDepthFormat(VkFormat format) {
 }  // namespace
 
 Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-             uint32_t mip_levels)
-    : format_(format), width_(width), height_(height), mip_levels_(mip_levels) {
+             uint32_t mip_levels, Kind kind)
+    : format_(format), width_(width), height_(height), mip_levels_(mip_levels), layers_(kind == Kind::kCube ? 6 : 1) {
   VkDevice device = context.device();
   const auto& limits = context.properties().limits;
   if (width == 0 || height == 0 || width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
@@ -31,7 +32,8 @@ Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format,
   info.format = format;
   info.extent = {width, height, 1};
   info.mipLevels = mip_levels;
-  info.arrayLayers = 1;
+  info.arrayLayers = layers_;
+  if (kind == Kind::kCube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
@@ -55,9 +57,9 @@ Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format,
 
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view_info.image = image;
-  view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view_info.viewType = kind == Kind::kCube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
   view_info.format = format;
-  view_info.subresourceRange = {aspect_, 0, mip_levels, 0, 1};
+  view_info.subresourceRange = {aspect_, 0, mip_levels, 0, layers_};
   VkImageView view = VK_NULL_HANDLE;
   VK_CHECK(vkCreateImageView(device, &view_info, nullptr, &view));
   view_ = DeviceHandle<VkImageView>(device, view, vkDestroyImageView);
@@ -74,7 +76,7 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image.get();
-  barrier.subresourceRange = {image.aspect(), 0, image.mipLevels(), 0, 1};
+  barrier.subresourceRange = {image.aspect(), 0, image.mipLevels(), 0, image.layers()};
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 
@@ -92,6 +94,33 @@ void uploadImage(Context& context, const Image& image, const void* texels, size_
     transitionImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_SHADER_READ_BIT);
+  });
+}
+
+void uploadMipChain(Context& context, const Image& image, const std::vector<std::vector<float>>& levels) {
+  size_t total = 0;
+  for (const auto& level : levels) total += level.size() * sizeof(float);
+  Buffer staging(context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, Buffer::Memory::kHostVisible);
+  std::vector<VkBufferImageCopy> regions;
+  size_t offset = 0;
+  for (uint32_t mip = 0; mip < levels.size(); ++mip) {
+    std::memcpy(static_cast<char*>(staging.mapped()) + offset, levels[mip].data(), levels[mip].size() * sizeof(float));
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {image.aspect(), mip, 0, image.layers()};
+    region.imageExtent = {std::max(1u, image.width() >> mip), std::max(1u, image.height() >> mip), 1};
+    regions.push_back(region);
+    offset += levels[mip].size() * sizeof(float);
+  }
+  context.submitAndWait([&](VkCommandBuffer cmd) {
+    transitionImage(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                    VK_ACCESS_TRANSFER_WRITE_BIT);
+    vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           static_cast<uint32_t>(regions.size()), regions.data());
+    transitionImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                     VK_ACCESS_SHADER_READ_BIT);
   });
 }

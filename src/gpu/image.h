@@ -14,8 +14,10 @@ namespace isd::gpu {
 class Image {
  public:
   Image() = default;
+  enum class Kind { k2D, kCube };  // a cube has 6 square layers (+X, -X, +Y, -Y, +Z, -Z)
+
   Image(Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-        uint32_t mip_levels = 1);
+        uint32_t mip_levels = 1, Kind kind = Kind::k2D);
 
   VkImage get() const { return image_.get(); }
   VkImageView view() const { return view_.get(); }
@@ -23,6 +25,7 @@ class Image {
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
   uint32_t mipLevels() const { return mip_levels_; }
+  uint32_t layers() const { return layers_; }
   VkImageAspectFlags aspect() const { return aspect_; }
 
  private:
@@ -30,7 +33,7 @@ class Image {
   DeviceHandle<VkDeviceMemory> memory_;
   DeviceHandle<VkImageView> view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
-  uint32_t width_ = 0, height_ = 0, mip_levels_ = 1;
+  uint32_t width_ = 0, height_ = 0, mip_levels_ = 1, layers_ = 1;
   VkImageAspectFlags aspect_ = VK_IMAGE_ASPECT_COLOR_BIT;
 };
 
@@ -41,6 +44,10 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from
 
 // Uploads tightly packed texels of mip 0 and leaves the image in SHADER_READ_ONLY_OPTIMAL.
 void uploadImage(Context& context, const Image& image, const void* texels, size_t bytes);
+
+// Uploads every mip of every layer of an RGBA32F image: `levels[mip]` holds that mip's layers one
+// after another, tightly packed. Leaves the image in SHADER_READ_ONLY_OPTIMAL.
+void uploadMipChain(Context& context, const Image& image, const std::vector<std::vector<float>>& levels);
 
 // Reads back mip 0 of an RGBA32F image that is in `layout` (the image is returned to `layout`).
 std::vector<float> downloadRgba32f(Context& context, const Image& image, VkImageLayout layout);

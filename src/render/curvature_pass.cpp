@@ -16,15 +16,18 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   kernel_major_ = gpu::Image(context, width, height, format, usage);
   normal_dx_ = gpu::Image(context, width, height, format, usage);
   normal_dy_ = gpu::Image(context, width, height, format, usage);
+  reflection_dx_ = gpu::Image(context, width, height, format, usage);
+  reflection_dy_ = gpu::Image(context, width, height, format, usage);
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    for (const gpu::Image* image : {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_})
+    for (const gpu::Image* image :
+         {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_})
       gpu::transitionImage(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
                            VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                            VK_ACCESS_SHADER_WRITE_BIT);
   });
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const std::array<VkDescriptorSetLayoutBinding, 8> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
       computeBinding(shared::kBindingCurvatureUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
       computeBinding(shared::kBindingCurvaturePosition, storage),
       computeBinding(shared::kBindingCurvatureNormal, storage),
@@ -33,6 +36,8 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
       computeBinding(shared::kBindingKernelMajor, storage),
       computeBinding(shared::kBindingNormalDx, storage),
       computeBinding(shared::kBindingNormalDy, storage),
+      computeBinding(shared::kBindingReflectionDx, storage),
+      computeBinding(shared::kBindingReflectionDy, storage),
   }};
   pass_ = ComputePass(context, kSpirv_curvature_comp, bindings, 0);
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -46,6 +51,8 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   set.writeImage(shared::kBindingKernelMajor, storage, kernel_major_.view(), general);
   set.writeImage(shared::kBindingNormalDx, storage, normal_dx_.view(), general);
   set.writeImage(shared::kBindingNormalDy, storage, normal_dy_.view(), general);
+  set.writeImage(shared::kBindingReflectionDx, storage, reflection_dx_.view(), general);
+  set.writeImage(shared::kBindingReflectionDy, storage, reflection_dy_.view(), general);
 }
 
 void CurvaturePass::record(VkCommandBuffer cmd) const { pass_.record(cmd, {}, width_, height_); }

@@ -3,6 +3,7 @@
 //   kernelAxis():  xyz = reflected direction r, w = sigma_major (radians)
 //   kernelMajor(): xyz = major axis t (unit, orthogonal to r), w = sigma_minor (radians)
 //   normalDx(), normalDy(): xyz = dn/dx, dn/dy per pixel, w = 1 when that difference was usable
+//   reflectionDx(), reflectionDy(): xyz = dr/dx, dr/dy (for the cube map's textureGrad)
 // The kernel frame is R = [t, r x t, r] (canonical kernel: centre +z, major axis +x).
 #pragma once
 
@@ -24,10 +25,12 @@ class CurvaturePass {
   const gpu::Image& kernelMajor() const { return kernel_major_; }
   const gpu::Image& normalDx() const { return normal_dx_; }
   const gpu::Image& normalDy() const { return normal_dy_; }
+  const gpu::Image& reflectionDx() const { return reflection_dx_; }
+  const gpu::Image& reflectionDy() const { return reflection_dy_; }
 
  private:
   uint32_t width_, height_;
-  gpu::Image kernel_axis_, kernel_major_, normal_dx_, normal_dy_;
+  gpu::Image kernel_axis_, kernel_major_, normal_dx_, normal_dy_, reflection_dx_, reflection_dy_;
   ComputePass pass_;
 };
 

@@ -45,8 +45,10 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
   shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_);
   if (settings.fxaa) fxaa_ = std::make_unique<FxaaPass>(context, output_, settings.exposure);
-  if (settings.isd) {
+  if (settings.isd || settings.cubemap)
     curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height);
+  if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
+  if (settings.isd) {
     isd_ = std::make_unique<IsdPass>(context, *gbuffer_, *curvature_, output_, settings.isd->table,
                                      settings.isd->env, settings.isd->variant, settings.isd->shader_cache_dir);
   }
@@ -100,8 +102,8 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
         for (int i = 0; i < n; ++i) recordSample(cmd, camera, ssaaOffset(i, j, n), weight, i + j > 0);
     });
   } else {
-    if (request.method == Method::kIsd && !isd_)
-      throw Error(ExitCode::kInternal, "the renderer was configured without ISD");
+    if ((request.method == Method::kIsd && !isd_) || (request.method == Method::kCubemap && !cubemap_))
+      throw Error(ExitCode::kInternal, "the renderer was configured without this method");
     shared::GbufferPush push{};
     push.view_projection = camera.view_projection;
     local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) { gbuffer_->record(cmd, push); });
@@ -115,6 +117,16 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       shade_push.accumulate = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
       shade_->record(cmd, shade_push);
     });
+    if (request.method == Method::kCubemap) {
+      local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        computeToComputeBarrier(cmd);
+        curvature_->record(cmd);
+      });
+      local.isd_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        computeToComputeBarrier(cmd);
+        cubemap_->record(cmd);
+      });
+    }
     if (request.method == Method::kIsd) {
       // Each compute pass is its own submission: lavapipe's compute timestamps are wrong, fences are not.
       local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {

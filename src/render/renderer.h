@@ -14,6 +14,7 @@
 #include "core/image.h"
 #include "gpu/context.h"
 #include "render/camera_setup.h"
+#include "render/cubemap_pass.h"
 #include "render/curvature_pass.h"
 #include "render/envmap_texture.h"
 #include "render/fxaa_pass.h"
@@ -40,11 +41,12 @@ struct RenderSettings {
   // Band 0-2 SH of the envmap convolved with the clamped cosine / pi (for diffuse surfaces).
   std::array<glm::vec3, 9> irradiance_sh{};
   std::optional<IsdSetup> isd;  // set to enable Method::kIsd (builds the curvature and ISD passes)
+  std::optional<CubeFaces> cubemap;  // set to enable Method::kCubemap (curvature + cube-map passes)
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   float exposure = 1.0f;        // the display transform FXAA runs after
 };
 
-enum class Method { kNone, kSsaa, kIsd };
+enum class Method { kNone, kSsaa, kIsd, kCubemap };
 
 struct FrameRequest {
   Method method = Method::kNone;
@@ -56,7 +58,7 @@ struct FrameTimings {
   double gbuffer_ms = 0;    // each pass its own fence-timed submission (none, isd)
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
-  double isd_ms = 0;        // isd
+  double isd_ms = 0;        // isd (or the cube-map pass for cubemap)
   double fxaa_ms = 0;       // tonemap + FXAA
   double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
@@ -89,6 +91,7 @@ class Renderer {
   KernelImages readKernelImages();
   double isdShaderGenerationMs() const { return isd_ ? isd_->shaderGenerationMs() : 0.0; }
   bool isdShaderFromCache() const { return isd_ && isd_->shaderFromCache(); }
+  float cubemapAnisotropy() const { return cubemap_ ? cubemap_->anisotropy() : 0.0f; }
 
  private:
   void writeUniforms(const CameraFrame& camera);
@@ -107,6 +110,7 @@ class Renderer {
   std::unique_ptr<ShadePass> shade_;
   std::unique_ptr<CurvaturePass> curvature_;
   std::unique_ptr<IsdPass> isd_;
+  std::unique_ptr<CubemapPass> cubemap_;
   std::unique_ptr<FxaaPass> fxaa_;
 };
 
