@@ -33,6 +33,7 @@ constexpr const char* kRenderHelp =
     "                               else one framed from the bounding box)\n"
     "  --eye x,y,z --target x,y,z   explicit pinhole camera (up +Y)\n"
     "  --fov DEG                    vertical field of view (default: the camera's, or 45)\n"
+    "  --orbit DEG                  turn the eye by DEG about the vertical axis through the target\n"
     "  --exposure E                 tonemap exposure for the PNG (default 1)\n"
     "  --method none|ssaa|isd       none: one envmap lookup at the reflected ray per pixel;\n"
     "                               ssaa: N x N sub-pixel samples, box filter (see --ssaa);\n"
@@ -125,7 +126,7 @@ int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
              "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
-             "fxaa-preset"},
+             "fxaa-preset", "orbit"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);

@@ -1,6 +1,7 @@
 #include "app/render_inputs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "content/default_envmap.h"
@@ -59,6 +60,13 @@ scene::Camera chooseCamera(const Args& args, const scene::Scene& scene) {
     camera = scene::frameCamera(scene, 45.0f);
   }
   if (args.has("fov")) camera.yfov_degrees = static_cast<float>(args.getDouble("fov", 45.0));
+  if (args.has("orbit")) {
+    // Turn the eye about the vertical axis through the target (camera paths for the benchmark).
+    const float angle = glm::radians(static_cast<float>(args.getDouble("orbit", 0.0)));
+    glm::vec3 offset = camera.eye - camera.target;
+    const float c = std::cos(angle), s = std::sin(angle);
+    camera.eye = camera.target + glm::vec3(c * offset.x + s * offset.z, offset.y, -s * offset.x + c * offset.z);
+  }
   if (!(camera.yfov_degrees > 0.0f && camera.yfov_degrees < 180.0f))
     throw Error(ExitCode::kUsage, "--fov must lie in (0, 180) degrees");
   return camera;

@@ -23,7 +23,8 @@ struct RenderInputs {
 // --scene / --env, or the built-in default scene and envmap when absent.
 RenderInputs loadRenderInputs(const Args& args);
 
-// --eye/--target/--fov, else --camera INDEX, else the glTF's first camera, else a framing camera.
+// --eye/--target/--fov, else --camera INDEX, else the glTF's first camera, else a framing camera;
+// then --orbit DEG turns the eye about the vertical axis through the target.
 scene::Camera chooseCamera(const Args& args, const scene::Scene& scene);
 
 // A near plane small against the scene (reverse-Z keeps depth precision at any near/far ratio).
