@@ -158,9 +158,11 @@ def plot(results, quick):
 TEMPORAL_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15", "isd15+fxaa12"]
 
 
-def temporal_stability(frames, step_degrees, width, height):
-    """Flicker on a camera orbit of the default scene: per method, the mean frame-to-frame change
-    of interior mirror pixels (tonemapped, both frames' masks), divided by the reference's."""
+def temporal_stability(frames, step_degrees, width, height, render_frames=True):
+    """Flicker on a camera orbit of the default scene. Per method, on interior mirror pixels (both
+    frames' masks, tonemapped): the mean frame-to-frame change, its ratio to the reference's, and
+    the temporal error mean |(I_k - I_k-1) - (R_k - R_k-1)|: how far the method's frame-to-frame
+    change is from the converged reference's, which is what aliasing adds as flicker."""
     print(f"temporal stability: {frames} frames, {step_degrees} degrees apart", flush=True)
     methods = {label: args for label, args, _ in METHODS if label in TEMPORAL_METHODS}
     methods[REFERENCE[0]] = REFERENCE[1]
@@ -168,16 +170,28 @@ def temporal_stability(frames, step_degrees, width, height):
     for k in range(frames):
         orbit = ["--orbit", str(k * step_degrees)]
         aov = os.path.join(OUT, f"orbit{k}_aov")
-        render(f"orbit{k}_mask", orbit, ["--method", "isd", "--lmax", "15"], 1, width, height, ["--aov", aov])
+        if render_frames:
+            render(f"orbit{k}_mask", orbit, ["--method", "isd", "--lmax", "15"], 1, width, height, ["--aov", aov])
         masks.append(mpimg.imread(os.path.join(aov, "interior_mirror.png"))[..., 0] > 0.5)
         for label, method_args in methods.items():
-            _, png, _, _ = render(f"orbit{k}_{label}", orbit, method_args, 1, width, height)
+            png = os.path.join(OUT, f"orbit{k}_{label}.png")
+            if render_frames:
+                render(f"orbit{k}_{label}", orbit, method_args, 1, width, height)
             images[label].append(mpimg.imread(png)[..., :3].astype(np.float64))
-    change = {}
+    reference = images[REFERENCE[0]]
+    result = {}
     for label, sequence in images.items():
-        steps = [np.abs(sequence[k] - sequence[k - 1]).mean(-1)[masks[k] & masks[k - 1]].mean() for k in range(1, frames)]
-        change[label] = float(np.mean(steps))
-    return {label: dict(mean_change=value, ratio=value / change[REFERENCE[0]]) for label, value in change.items()}
+        change, error = [], []
+        for k in range(1, frames):
+            both = masks[k] & masks[k - 1]
+            delta = (sequence[k] - sequence[k - 1]).mean(-1)
+            delta_ref = (reference[k] - reference[k - 1]).mean(-1)
+            change.append(np.abs(delta)[both].mean())
+            error.append(np.abs(delta - delta_ref)[both].mean())
+        result[label] = dict(mean_change=float(np.mean(change)), temporal_error=float(np.mean(error)))
+    for value in result.values():
+        value["ratio"] = value["mean_change"] / result[REFERENCE[0]]["mean_change"]
+    return result
 
 
 def smoke_checks(results):
@@ -288,11 +302,13 @@ def write_report(results, device, width, height, temporal=None):
     if temporal:
         lines += ["## Temporal stability", "",
                   "Default scene, 16 frames of a camera orbit 0.5 degrees apart, 320x240. Mean frame-to-frame change "
-                  "of interior mirror pixels (tonemapped, pixels interior in both frames); the ratio to the SSAA "
-                  "16x16 reference's change is the flicker: 1 is as steady as the reference, above 1 flickers more.", "",
-                  "| method | mean change | / reference |", "|---|---:|---:|"]
+                  "of interior mirror pixels (tonemapped display values, pixels interior in both frames) and its ratio to "
+                  "the SSAA 16x16 reference's; the *temporal error* is the mean of |(I_k - I_k-1) - (R_k - R_k-1)|, how "
+                  "far a method's frame-to-frame change is from the converged reference's: that is the flicker "
+                  "aliasing adds (0 for the reference itself).", "",
+                  "| method | mean change | / reference | temporal error |", "|---|---:|---:|---:|"]
         for label, value in temporal.items():
-            lines.append(f"| {label} | {value['mean_change']:.5f} | {value['ratio']:.2f} |")
+            lines.append(f"| {label} | {value['mean_change']:.5f} | {value['ratio']:.2f} | {value['temporal_error']:.5f} |")
         lines.append("")
     lines += open(os.path.join(DOCS, "results_notes.md")).read().splitlines()
     with open(os.path.join(DOCS, "results.md"), "w") as out:
