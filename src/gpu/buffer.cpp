@@ -2,7 +2,6 @@
 
 #include <cstring>
 
-#include "core/error.h"
 #include "gpu/vk_check.h"
 
 namespace isd::gpu {
@@ -20,17 +19,10 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, Me
   VkMemoryRequirements requirements;
   vkGetBufferMemoryRequirements(device, buffer, &requirements);
   const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  uint32_t type = memory == Memory::kHostVisible
-                      ? context.findMemoryType(requirements.memoryTypeBits, host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT)
-                      : context.findMemoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  if (type == UINT32_MAX) throw Error(ExitCode::kDeviceLimit, "no suitable memory type for a buffer");
-
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = requirements.size;
-  alloc.memoryTypeIndex = type;
-  VkDeviceMemory device_memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &device_memory));
-  memory_ = DeviceHandle<VkDeviceMemory>(device, device_memory, vkFreeMemory);
+  memory_ = memory == Memory::kHostVisible
+                ? context.allocateMemory(requirements, host, VK_MEMORY_PROPERTY_HOST_CACHED_BIT, "a host-visible buffer")
+                : context.allocateMemory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, "a device buffer");
+  VkDeviceMemory device_memory = memory_.get();
   VK_CHECK(vkBindBufferMemory(device, buffer, device_memory, 0));
   if (memory == Memory::kHostVisible) VK_CHECK(vkMapMemory(device, device_memory, 0, VK_WHOLE_SIZE, 0, &mapped_));
 }

@@ -219,6 +219,19 @@ uint32_t Context::findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags requi
   return fallback;
 }
 
+DeviceHandle<VkDeviceMemory> Context::allocateMemory(const VkMemoryRequirements& requirements,
+                                                     VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred,
+                                                     const char* what) const {
+  uint32_t type = findMemoryType(requirements.memoryTypeBits, required, preferred);
+  if (type == UINT32_MAX) throw Error(ExitCode::kDeviceLimit, std::string("no suitable memory type for ") + what);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = requirements.size;
+  alloc.memoryTypeIndex = type;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
+  return DeviceHandle<VkDeviceMemory>(device_, memory, vkFreeMemory);
+}
+
 double Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = command_pool_;

@@ -44,6 +44,11 @@ class Context {
   uint32_t findMemoryType(uint32_t type_bits, VkMemoryPropertyFlags required,
                           VkMemoryPropertyFlags preferred = 0) const;
 
+  // Allocates memory for `requirements` from a type with `required` flags (preferring `preferred`);
+  // throws isd::Error(kDeviceLimit) naming `what` when the device has no such type.
+  DeviceHandle<VkDeviceMemory> allocateMemory(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
+                                              VkMemoryPropertyFlags preferred, const char* what) const;
+
   // Records commands into a fresh primary command buffer, submits it and waits on a fence.
   // Returns the wall time from submit to fence signal, in milliseconds (on lavapipe the only
   // trustworthy timer for compute work; see background §8).

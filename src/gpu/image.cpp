@@ -45,14 +45,8 @@ Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format,
 
   VkMemoryRequirements requirements;
   vkGetImageMemoryRequirements(device, image, &requirements);
-  uint32_t type = context.findMemoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  if (type == UINT32_MAX) throw Error(ExitCode::kDeviceLimit, "no device-local memory type for an image");
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = requirements.size;
-  alloc.memoryTypeIndex = type;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(device, &alloc, nullptr, &memory));
-  memory_ = DeviceHandle<VkDeviceMemory>(device, memory, vkFreeMemory);
+  memory_ = context.allocateMemory(requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, "an image");
+  VkDeviceMemory memory = memory_.get();
   VK_CHECK(vkBindImageMemory(device, image, memory, 0));
 
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -78,6 +72,14 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from
   barrier.image = image.get();
   barrier.subresourceRange = {image.aspect(), 0, image.mipLevels(), 0, image.layers()};
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
+void makeGeneral(Context& context, std::initializer_list<const Image*> images) {
+  context.submitAndWait([&](VkCommandBuffer cmd) {
+    for (const Image* image : images)
+      transitionImage(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                      0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT);
+  });
 }
 
 void uploadImage(Context& context, const Image& image, const void* texels, size_t bytes) {

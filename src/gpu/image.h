@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -41,6 +42,9 @@ class Image {
 void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to,
                      VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
                      VkAccessFlags dst_access);
+
+// Puts freshly created images into GENERAL layout, where the compute passes read and write them.
+void makeGeneral(Context& context, std::initializer_list<const Image*> images);
 
 // Uploads tightly packed texels of mip 0 and leaves the image in SHADER_READ_ONLY_OPTIMAL.
 void uploadImage(Context& context, const Image& image, const void* texels, size_t bytes);

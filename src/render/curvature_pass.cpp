@@ -18,13 +18,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   normal_dy_ = gpu::Image(context, width, height, format, usage);
   reflection_dx_ = gpu::Image(context, width, height, format, usage);
   reflection_dy_ = gpu::Image(context, width, height, format, usage);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    for (const gpu::Image* image :
-         {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_})
-      gpu::transitionImage(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                           VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_SHADER_WRITE_BIT);
-  });
+  gpu::makeGeneral(context, {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_});
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{

@@ -15,12 +15,7 @@ FxaaPass::FxaaPass(gpu::Context& context, const gpu::Image& linear_input, float 
   const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
   display_ = gpu::Image(context, width_, height_, format, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
   output_ = gpu::Image(context, width_, height_, format, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    for (const gpu::Image* image : {&display_, &output_})
-      gpu::transitionImage(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                           VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_SHADER_WRITE_BIT);
-  });
+  gpu::makeGeneral(context, {&display_, &output_});
   sampler_ = gpu::createSampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                 VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
 

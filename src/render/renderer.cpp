@@ -35,11 +35,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   envmap_ = uploadEnvmap(context, envmap);
   output_ = gpu::Image(context, width, height, VK_FORMAT_R32G32B32A32_SFLOAT,
                        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    gpu::transitionImage(cmd, output_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                         VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                         VK_ACCESS_SHADER_WRITE_BIT);
-  });
+  gpu::makeGeneral(context, {&output_});
   uniforms_ = gpu::Buffer(context, sizeof(shared::ShadeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::Buffer::Memory::kHostVisible);
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
