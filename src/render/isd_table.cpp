@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -37,7 +36,6 @@ IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant var
   auto start = std::chrono::steady_clock::now();
   sh::DecompositionTableParams params;
   params.lmax = lmax;
-  if (const char* probe = std::getenv("PROBE_SIGMAS")) params.sigma_count = std::atoi(probe);
   const std::filesystem::path cache_dir = cacheDirectory();
   const std::filesystem::path cache_file =
       cache_dir / ("table_L" + std::to_string(lmax) + "_" + std::to_string(params.sigma_count) + "x" +
