@@ -215,9 +215,13 @@ def main():
     parser.add_argument("--quick", action="store_true", help="default scene only, 240x180, few methods (CI)")
     parser.add_argument("--default-only", action="store_true", help="default scene only, full size")
     parser.add_argument("--env-modes", default="sh,full", help="comma-separated: sh, full")
+    parser.add_argument("--resolution", default="640x480", help="WxH of the full run (default 640x480)")
+    parser.add_argument("--out-dir", help="write everything there instead of docs/ and out/bench (no report)")
     args = parser.parse_args()
-    width, height = (240, 180) if args.quick else (640, 480)
-    global DOCS
+    width, height = (240, 180) if args.quick else tuple(int(v) for v in args.resolution.split("x"))
+    global DOCS, OUT
+    if args.out_dir:
+        OUT = DOCS = os.path.abspath(args.out_dir)
     if args.quick:  # the smoke run writes nothing into the source tree
         DOCS = OUT
     methods = [m for m in METHODS if not args.quick or m[0] in QUICK_METHODS]
@@ -238,13 +242,13 @@ def main():
                           f"{row['rmse_linear_mask']:.6g},{row['psnr_tonemapped']:.4g},{row['psnr_tonemapped_mask']:.4g},"
                           f"{row['flip']:.5g},{row['flip_mask']:.5g}\n")
     plot(results, args.quick)
-    temporal = None if args.quick else temporal_stability(16, 0.5, 320, 240)
+    temporal = None if args.quick or args.out_dir else temporal_stability(16, 0.5, 320, 240)
     if temporal:
         with open(os.path.join(OUT, "temporal.json"), "w") as out:
             json.dump(temporal, out, indent=1)
-    if args.quick:
+    if args.quick or args.out_dir:
         print(open(os.path.join(OUT, "results.csv")).read())
-        return smoke_checks(results)
+        return smoke_checks(results) if args.quick else 0
     write_report(results, results[0]["device"], width, height, temporal)
     return 0
 
