@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
 #include "gpu/buffer.h"
@@ -82,38 +83,24 @@ void makeGeneral(Context& context, std::initializer_list<const Image*> images) {
   });
 }
 
-void uploadImage(Context& context, const Image& image, const void* texels, size_t bytes) {
-  Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, Buffer::Memory::kHostVisible);
-  std::memcpy(staging.mapped(), texels, bytes);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    transitionImage(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                    VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                    VK_ACCESS_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {image.aspect(), 0, 0, 1};
-    region.imageExtent = {image.width(), image.height(), 1};
-    vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    transitionImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
-                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_SHADER_READ_BIT);
-  });
-}
+namespace {
 
-void uploadMipChain(Context& context, const Image& image, const std::vector<std::vector<float>>& levels) {
+// The one upload path: `levels[mip]` = (bytes, size) of that mip's layers, tightly packed; the
+// image ends in SHADER_READ_ONLY_OPTIMAL for the fragment and compute stages.
+void uploadLevels(Context& context, const Image& image, const std::vector<std::pair<const void*, size_t>>& levels) {
   size_t total = 0;
-  for (const auto& level : levels) total += level.size() * sizeof(float);
+  for (const auto& level : levels) total += level.second;
   Buffer staging(context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, Buffer::Memory::kHostVisible);
   std::vector<VkBufferImageCopy> regions;
   size_t offset = 0;
   for (uint32_t mip = 0; mip < levels.size(); ++mip) {
-    std::memcpy(static_cast<char*>(staging.mapped()) + offset, levels[mip].data(), levels[mip].size() * sizeof(float));
+    std::memcpy(static_cast<char*>(staging.mapped()) + offset, levels[mip].first, levels[mip].second);
     VkBufferImageCopy region{};
     region.bufferOffset = offset;
     region.imageSubresource = {image.aspect(), mip, 0, image.layers()};
     region.imageExtent = {std::max(1u, image.width() >> mip), std::max(1u, image.height() >> mip), 1};
     regions.push_back(region);
-    offset += levels[mip].size() * sizeof(float);
+    offset += levels[mip].second;
   }
   context.submitAndWait([&](VkCommandBuffer cmd) {
     transitionImage(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -122,9 +109,22 @@ void uploadMipChain(Context& context, const Image& image, const std::vector<std:
     vkCmdCopyBufferToImage(cmd, staging.get(), image.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            static_cast<uint32_t>(regions.size()), regions.data());
     transitionImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                    VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                     VK_ACCESS_SHADER_READ_BIT);
   });
+}
+
+}  // namespace
+
+void uploadImage(Context& context, const Image& image, const void* texels, size_t bytes) {
+  uploadLevels(context, image, {{texels, bytes}});
+}
+
+void uploadMipChain(Context& context, const Image& image, const std::vector<std::vector<float>>& levels) {
+  std::vector<std::pair<const void*, size_t>> views;
+  for (const auto& level : levels) views.emplace_back(level.data(), level.size() * sizeof(float));
+  uploadLevels(context, image, views);
 }
 
 std::vector<float> downloadRgba32f(Context& context, const Image& image, VkImageLayout layout) {
