@@ -113,17 +113,7 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       shade_push.accumulate = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
       shade_->record(cmd, shade_push);
     });
-    if (request.method == Method::kCubemap) {
-      local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
-        computeToComputeBarrier(cmd);
-        curvature_->record(cmd);
-      });
-      local.isd_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
-        computeToComputeBarrier(cmd);
-        cubemap_->record(cmd);
-      });
-    }
-    if (request.method == Method::kIsd) {
+    if (request.method == Method::kIsd || request.method == Method::kCubemap) {
       // Each compute pass is its own submission: lavapipe's compute timestamps are wrong, fences are not.
       local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
         computeToComputeBarrier(cmd);
@@ -131,9 +121,12 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       });
       local.isd_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
         computeToComputeBarrier(cmd);
-        isd_->record(cmd);
+        if (request.method == Method::kIsd)
+          isd_->record(cmd);
+        else
+          cubemap_->record(cmd);
       });
-      local.isd_paths = isd_->pathCounts();
+      if (request.method == Method::kIsd) local.isd_paths = isd_->pathCounts();
     }
     local.frame_ms = local.gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
   }

@@ -45,6 +45,9 @@ int runStress(const Words& words) {
       if (std::filesystem::exists(shared / name)) options.envmaps.push_back(shared / name);
   }
   const std::filesystem::path out_dir = args.getString("out-dir", "docs");
+  std::error_code created;
+  std::filesystem::create_directories(out_dir, created);
+  if (created) throw Error(ExitCode::kFileAccess, "cannot create " + out_dir.string() + ": " + created.message());
   // The CSV series behind the plots are scratch data: kept out of the source tree.
   const std::filesystem::path data_dir = std::filesystem::temp_directory_path() / "isd_stress_data";
   std::filesystem::create_directories(data_dir);
