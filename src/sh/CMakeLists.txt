@@ -14,6 +14,7 @@ add_library(isd_sh STATIC
   decomposition.cpp
   decomposition_table.cpp
   reference.cpp
+  adaptive_paths.cpp
 )
 target_link_libraries(isd_sh PUBLIC isd_core PRIVATE Threads::Threads)
 target_include_directories(isd_sh PUBLIC ${CMAKE_SOURCE_DIR}/src)
