@@ -24,7 +24,8 @@ foreach(shader ${ISD_SHADERS})
   list(APPEND ISD_SHADER_HEADERS ${header})
 endforeach()
 
-set(ISD_EMBEDDED ${CMAKE_CURRENT_SOURCE_DIR}/isd.comp ${CMAKE_CURRENT_SOURCE_DIR}/include/shared.h)
+set(ISD_EMBEDDED ${CMAKE_CURRENT_SOURCE_DIR}/isd.comp ${CMAKE_CURRENT_SOURCE_DIR}/include/shared.h
+                 ${CMAKE_CURRENT_SOURCE_DIR}/include/pixel_lists.glsl)
 set(ISD_EMBED_HEADER ${ISD_SHADER_OUT}/embedded_sources.h)
 add_custom_command(
   OUTPUT ${ISD_EMBED_HEADER}

@@ -23,6 +23,10 @@ layout(set = 0, binding = kBindingNormalDx, rgba32f) uniform writeonly image2D n
 layout(set = 0, binding = kBindingNormalDy, rgba32f) uniform writeonly image2D normal_dy;
 layout(set = 0, binding = kBindingReflectionDx, rgba32f) uniform writeonly image2D reflection_dx;
 layout(set = 0, binding = kBindingReflectionDy, rgba32f) uniform writeonly image2D reflection_dy;
+layout(std430, set = 0, binding = kBindingCurvaturePaths) readonly buffer Paths { uint path_of_cell[]; };
+layout(push_constant) uniform Push { CurvaturePush push; };
+#define PIXEL_LISTS_BINDING kBindingCurvatureLists
+#include "pixel_lists.glsl"
 
 struct AxisDifference {
   vec3 dp;
@@ -62,21 +66,23 @@ AxisDifference axisDifference(ivec2 pixel, ivec2 step, vec4 position, vec3 norma
   return d;
 }
 
+// The adaptive path of a kernel (sh::AdaptivePathTable::lookup): cell i of ln sigma_major, j of
+// the aspect; zero, tiny and non-finite widths land in cell 0.
+uint adaptivePath(float sigma_major, float sigma_minor) {
+  int sigma_cells = push.paths.y, aspect_cells = push.paths.z;
+  float position = sigma_major > 0.0 ? (log(sigma_major) - push.path_grid.x) / push.path_grid.y : 0.0;
+  int i = position >= 0.0 ? min(int(position), sigma_cells - 1) : 0;
+  float aspect = sigma_major > 0.0 ? sigma_minor / sigma_major : 0.0;
+  int j = aspect >= 0.0 ? min(int(aspect * float(aspect_cells)), aspect_cells - 1) : 0;
+  return path_of_cell[j * sigma_cells + i];
+}
+
+// One invocation per listed mirror pixel (the shading pass's list); the kernel axis image was
+// cleared, so every other pixel reads as "not a mirror" (xyz = 0).
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, u.size_mode.xy))) return;
+  ivec2 pixel;
+  if (!listedPixel(kMirrorList, u.size_mode.xy, pixel)) return;
   vec4 position = imageLoad(gbuffer_position, pixel);
-  float metallic = imageLoad(gbuffer_albedo, pixel).a;
-  bool mirror = position.w != 0.0 && (u.size_mode.z == kMirrorAll || metallic >= 0.5);
-  if (!mirror) {
-    imageStore(kernel_axis, pixel, vec4(0.0));
-    imageStore(kernel_major, pixel, vec4(0.0));
-    imageStore(normal_dx, pixel, vec4(0.0));
-    imageStore(normal_dy, pixel, vec4(0.0));
-    imageStore(reflection_dx, pixel, vec4(0.0));
-    imageStore(reflection_dy, pixel, vec4(0.0));
-    return;
-  }
   vec3 normal = imageLoad(gbuffer_normal, pixel).xyz;
   float depth = length(position.xyz - u.eye.xyz);
   vec3 view = (position.xyz - u.eye.xyz) / depth;
@@ -94,4 +100,6 @@ void main() {
   imageStore(normal_dy, pixel, vec4(along_y.dn, along_y.usable ? 1.0 : 0.0));
   imageStore(reflection_dx, pixel, vec4(dr_dx, 0.0));
   imageStore(reflection_dy, pixel, vec4(dr_dy, 0.0));
+  if (push.paths.x != 0)
+    appendPixel(kFirstPathList + int(adaptivePath(f.sigma_major, f.sigma_minor)), pixel, u.size_mode.xy);
 }

@@ -6,10 +6,13 @@
 //   I = sum_l sum_m (pi_l lambda_l^m) sum_k e_l^k y_l^k(R d_m)          (Funk-Hecke, §1.4)
 // with pi_l lambda_l^m interpolated bilinearly from the decomposition table in
 // (log sigma_major, aspect). Footprints below the table use the delta limit E_L(r); wider ones
-// the table's widest entry. The result replaces the mirror pixels the shading pass wrote.
+// the table's widest entry. One invocation per pixel of a pixel list; kIsdMode (shared.h) says
+// which evaluation the list's pixels get: plain ISD decides per pixel as above, the adaptive
+// modes apply one path to a list the curvature pass sorted (src/sh/adaptive_paths.h).
 #include "shared.h"
 
 layout(constant_id = 0) const int kLmax = 15;
+layout(constant_id = 1) const int kIsdMode = kIsdModePlain;
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
 layout(std140, set = 0, binding = kBindingIsdParams) uniform Params { IsdParams p; };
@@ -21,6 +24,8 @@ layout(std430, set = 0, binding = kBindingIsdTable) readonly buffer Table { vec4
 layout(std430, set = 0, binding = kBindingIsdEnv) readonly buffer Env { vec4 env[]; };
 layout(set = 0, binding = kBindingIsdOutput, rgba32f) uniform writeonly image2D out_color;
 layout(std430, set = 0, binding = kBindingIsdStats) buffer Stats { uint path_counts[]; };
+#define PIXEL_LISTS_BINDING kBindingIsdLists
+#include "pixel_lists.glsl"
 
 // World direction -> SH frame (docs/conventions.md).
 vec3 toShFrame(vec3 d) { return vec3(-d.z, -d.x, d.y); }
@@ -54,15 +59,39 @@ vec3 directionTerm(int m, int direction_count, mat3 frame, Cells cells) {
   return weightedBands(cells, m * kBandGroups);
 }
 
+// r rotated by the azimuthal-equidistant tangent offset (a, b) of the kernel frame.
+vec3 tangentOffset(vec3 r, vec3 t, vec3 b, float a_offset, float b_offset) {
+  float angle = sqrt(a_offset * a_offset + b_offset * b_offset);
+  if (angle == 0.0) return r;
+  return cos(angle) * r + (sin(angle) / angle) * (a_offset * t + b_offset * b);
+}
+
+// The 5-point Gaussian cubature (adaptive_paths.h): centre 1/3, +-sqrt(3) sigma on each axis 1/6.
+vec3 cubature(vec3 r, vec3 t, float sigma_major, float sigma_minor) {
+  vec3 b = cross(r, t);
+  float step_major = 1.7320508 * sigma_major, step_minor = 1.7320508 * sigma_minor;
+  vec3 sum = envAt(r) * 2.0;
+  sum += envAt(tangentOffset(r, t, b, step_major, 0.0)) + envAt(tangentOffset(r, t, b, -step_major, 0.0));
+  sum += envAt(tangentOffset(r, t, b, 0.0, step_minor)) + envAt(tangentOffset(r, t, b, 0.0, -step_minor));
+  return sum / 6.0;
+}
+
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, p.size.xy))) return;
+  ivec2 pixel;
+  if (!listedPixel(p.size.z, p.size.xy, pixel)) return;
   vec4 axis = imageLoad(kernel_axis, pixel);
-  if (axis.xyz == vec3(0.0)) return;  // not a mirror pixel (the curvature pass wrote zeros)
   vec4 major = imageLoad(kernel_major, pixel);
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
   vec3 r = axis.xyz;
   float sigma_major = axis.w;
+  if (kIsdMode == kIsdModeDelta) {
+    imageStore(out_color, pixel, vec4(albedo * envAt(r), 1.0));
+    return;
+  }
+  if (kIsdMode == kIsdModeCubature) {
+    imageStore(out_color, pixel, vec4(albedo * cubature(r, major.xyz, sigma_major, major.w), 1.0));
+    return;
+  }
 
   float sigma_position = (log(max(sigma_major, 1e-30)) - p.range.x) / p.range.y;
   if (!(sigma_position >= 0.0)) {  // below the table (or a zero/NaN footprint): the delta limit

@@ -2,7 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Deferred shading, `--method none`: the background shows the envmap along the camera ray; a
 // mirror pixel shows base colour x envmap along the reflected ray r = v - 2 (v.n) n; with
-// `--mirror metallic` a non-metal is diffuse, lit by the envmap's band-2 SH irradiance.
+// `--mirror metallic` a non-metal is diffuse, lit by the envmap's band-2 SH irradiance. For the
+// filtered methods it lists the mirror pixels instead (compaction: later passes touch only those).
 #include "shared.h"
 #include "equirect.glsl"
 #include "sh_band2.glsl"
@@ -16,6 +17,8 @@ layout(set = 0, binding = kBindingGbufferAlbedo, rgba16f) uniform readonly image
 layout(set = 0, binding = kBindingEnvmap) uniform sampler2D envmap;
 layout(set = 0, binding = kBindingShadeOutput, rgba32f) uniform image2D out_color;
 layout(push_constant) uniform Push { ShadePush push; };
+#define PIXEL_LISTS_BINDING kBindingShadeLists
+#include "pixel_lists.glsl"
 
 vec3 cameraRay(ivec2 pixel) {
   vec2 size = vec2(u.size_mode.xy);
@@ -36,7 +39,10 @@ void main() {
     vec3 normal = imageLoad(gbuffer_normal, pixel).xyz;
     vec4 albedo = imageLoad(gbuffer_albedo, pixel);
     bool mirror = u.size_mode.z == kMirrorAll || albedo.a >= 0.5;
-    if (mirror) {
+    if (mirror && push.accumulate.z != 0.0) {
+      appendPixel(kMirrorList, pixel, u.size_mode.xy);  // shaded by the curvature + ISD/cube-map passes
+      return;
+    } else if (mirror) {
       vec3 view = normalize(position.xyz - u.eye.xyz);
       vec3 reflected = reflect(view, normal);
       color = albedo.rgb * sampleEquirect(envmap, reflected);

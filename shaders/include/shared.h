@@ -38,6 +38,19 @@ ISD_CONST(int, kBindingGbufferNormal, 2);
 ISD_CONST(int, kBindingGbufferAlbedo, 3);
 ISD_CONST(int, kBindingEnvmap, 4);
 ISD_CONST(int, kBindingShadeOutput, 5);
+ISD_CONST(int, kBindingShadeLists, 6);  // PixelLists: mirror pixels are appended to list 0
+
+// Pixel lists (compaction): one storage + indirect buffer holding kMaxPixelLists dispatch
+// records, then kMaxPixelLists lists of W*H pixel indices (y * W + x) each:
+//   uvec4 records[kMaxPixelLists]  (x = workgroups, y = z = 1 for vkCmdDispatchIndirect, w = count)
+//   uint pixels[kMaxPixelLists * W * H]
+// Appending pixel number n adds a workgroup when n is a multiple of kListGroupSize, so x is
+// always ceil(count / kListGroupSize). List 0: mirror pixels (from the shading pass, read by the
+// curvature pass); list kFirstPathList + path: the pixels of each adaptive ISD path.
+ISD_CONST(int, kMaxPixelLists, 12);
+ISD_CONST(int, kListGroupSize, 64);  // = kTileSize * kTileSize, the invocations of one workgroup
+ISD_CONST(int, kMirrorList, 0);
+ISD_CONST(int, kFirstPathList, 1);
 
 // Descriptor bindings of the curvature pass (set 0).
 ISD_CONST(int, kBindingCurvatureUniforms, 0);
@@ -50,6 +63,8 @@ ISD_CONST(int, kBindingNormalDx, 6);      // out: xyz = dn/dx per pixel, w = 1 i
 ISD_CONST(int, kBindingNormalDy, 7);      // out: xyz = dn/dy per pixel, w = 1 if the y difference was usable
 ISD_CONST(int, kBindingReflectionDx, 8);  // out: xyz = dr/dx (reflection Jacobian column), for textureGrad
 ISD_CONST(int, kBindingReflectionDy, 9);  // out: xyz = dr/dy
+ISD_CONST(int, kBindingCurvatureLists, 10);  // PixelLists: reads list 0, appends to path lists
+ISD_CONST(int, kBindingCurvaturePaths, 11);  // std430 uint[]: adaptive path per (sigma, aspect) cell
 
 // Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
 // the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
@@ -68,6 +83,13 @@ ISD_CONST(int, kBindingIsdTable, 5);       // std430 float[]: weights, layout in
 ISD_CONST(int, kBindingIsdEnv, 6);         // std430 vec4[(L+1)^2]: windowed env SH, rgb
 ISD_CONST(int, kBindingIsdOutput, 7);
 ISD_CONST(int, kBindingIsdStats, 8);       // std430 uint[4]: pixels on each path (IsdPath)
+ISD_CONST(int, kBindingIsdLists, 9);       // PixelLists: the pixels this dispatch shades
+
+// What one ISD dispatch does (specialization constant 1 of isd.comp).
+ISD_CONST(int, kIsdModePlain, 0);     // every mirror pixel: delta below the table, else full ISD
+ISD_CONST(int, kIsdModeDelta, 1);     // adaptive: E_L(r)
+ISD_CONST(int, kIsdModeCubature, 2);  // adaptive: 5-point cubature of E_L in the tangent plane
+ISD_CONST(int, kIsdModeTable, 3);     // adaptive: ISD at this shader's degree (bands above dropped)
 
 // Which path a mirror pixel took (index into the stats buffer).
 ISD_CONST(int, kIsdPathDelta, 0);      // footprint below the table: E_L at r
@@ -114,7 +136,14 @@ ISD_STRUCT(ShadeUniforms) {
 ISD_STRUCT(IsdParams) {
   ivec4 grid;   // x = sigma_count, y = aspect_count, z = direction_count (2L+1), w = lmax
   vec4 range;   // x = log_sigma_min, y = log_sigma_step, z = aspect_min, w = aspect_step
-  ivec4 size;   // x = width, y = height
+  ivec4 size;   // x = width, y = height, z = the pixel list this dispatch reads
+};
+
+// Curvature pass push constants: the adaptive path table (sh::AdaptivePathTable) it classifies
+// each mirror pixel's kernel with.
+ISD_STRUCT(CurvaturePush) {
+  ivec4 paths;      // x = 1: append each pixel to list kFirstPathList + path; y = sigma cells, z = aspect cells
+  vec4 path_grid;   // x = ln sigma_min, y = ln sigma step (cell i: [min + i step, min + (i+1) step))
 };
 
 // Cube-map baseline pass (set 0): textureGrad with the analytic reflection derivatives.
@@ -145,7 +174,8 @@ ISD_STRUCT(FxaaPush) {
 // command buffer, so per-sample values cannot live in the uniform buffer).
 ISD_STRUCT(ShadePush) {
   vec4 jitter_pixels;  // xy: offset of this sample from the pixel centre, in pixels
-  vec4 accumulate;     // x: weight of this sample; y: 1 adds to the output, 0 overwrites it
+  vec4 accumulate;     // x: weight of this sample; y: 1 adds to the output, 0 overwrites it;
+                       // z: 1 lists mirror pixels (list 0) and leaves them to a later pass
 };
 
 #ifdef __cplusplus

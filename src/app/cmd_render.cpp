@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "render/isd_shader_source.h"
 #include "render/isd_table.h"
+#include "render/adaptive_isd.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -49,6 +50,12 @@ constexpr const char* kRenderHelp =
     "  --isd-variant auto|generated|generic  generated: constants baked into a run-time compiled\n"
     "                               shader (fast on lavapipe, L <= 30); generic: loops over buffers;\n"
     "                               auto (default): generated up to L = 30, generic above\n"
+    "  --adaptive on|off|bands      (isd) on (default): each mirror pixel takes the cheapest of delta\n"
+    "                               (E_L at r), 5-point cubature, ISD with high bands dropped, full ISD,\n"
+    "                               whose estimated error is within --tolerance; bands: delta and\n"
+    "                               dropped bands only; off: plain ISD on every mirror pixel\n"
+    "  --tolerance E                (isd) adaptive error budget relative to the envmap's mean radiance\n"
+    "                               (default 0.01; 0 makes every pixel full ISD)\n"
     "  --aov DIR                    (isd) also write the curvature buffer and kernel widths as EXR\n"
     "  --frames N                   render N frames and report the median time (default 1)\n"
     "  --mirror all|metallic        all: every surface a mirror tinted by base colour (default);\n"
@@ -126,7 +133,7 @@ int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
              "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
-             "fxaa-preset", "orbit"},
+             "fxaa-preset", "orbit", "adaptive", "tolerance"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);
@@ -164,6 +171,17 @@ int runRender(const Words& words) {
   if (args.has("aov") && request.method != render::Method::kIsd && request.method != render::Method::kCubemap)
     throw Error(ExitCode::kUsage, "--aov shows the ISD kernel: use it with --method isd");
 
+  const std::string adaptive = args.getString("adaptive", "on");
+  if (adaptive != "on" && adaptive != "off" && adaptive != "bands")
+    throw Error(ExitCode::kUsage, "--adaptive must be 'on', 'off' or 'bands' (got '" + adaptive + "')");
+  if ((args.has("adaptive") || args.has("tolerance")) && request.method != render::Method::kIsd)
+    throw Error(ExitCode::kUsage, "--adaptive and --tolerance go with --method isd");
+  sh::AdaptivePathParams adaptive_params;
+  adaptive_params.tolerance = args.getDouble("tolerance", 0.01);
+  adaptive_params.cubature = adaptive == "on";
+  if (!(adaptive_params.tolerance >= 0.0 && adaptive_params.tolerance <= 1.0))
+    throw Error(ExitCode::kUsage, "--tolerance must be in [0, 1]");
+
   std::optional<std::filesystem::path> exr_path, png_path;
   if (auto out = args.get("out")) exr_path = *out;
   if (auto png = args.get("png")) png_path = *png;
@@ -188,6 +206,11 @@ int runRender(const Words& words) {
   settings.irradiance_sh = inputs.irradiance_sh;
   settings.fxaa = request.fxaa_preset != 0;
   settings.exposure = static_cast<float>(exposure);
+  const bool filtered = request.method == render::Method::kIsd || request.method == render::Method::kCubemap;
+  if (filtered && !render::sceneHasMirrors(inputs.scene, settings.mirror_mode))
+    std::printf("no mirror surfaces in %s (--mirror %s): no curvature, ISD or cube-map pass is built; the "
+                "image is the plain shading\n", inputs.scene.source.c_str(), mirror.c_str());
+  const bool needs_filter_setup = filtered && render::sceneHasMirrors(inputs.scene, settings.mirror_mode);
   const ImageRGB* shading_envmap = &inputs.envmap;
   render::BandLimitedEnv band_limited;
   if (env_mode == "sh") {
@@ -196,7 +219,7 @@ int runRender(const Words& words) {
     std::printf("E_L: lmax %d, window %s: projection %.1f ms, reconstruction %.1f ms\n", lmax,
                 sh::windowName(window), band_limited.project_ms, band_limited.reconstruct_ms);
   }
-  if (request.method == render::Method::kCubemap) {
+  if (request.method == render::Method::kCubemap && needs_filter_setup) {
     auto bake_start = std::chrono::steady_clock::now();
     // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
     // §7); the full map keeps its own resolution (a quarter of its width per face edge).
@@ -210,12 +233,19 @@ int runRender(const Words& words) {
     std::printf("cube map: %d^2 per face, %zu mips, baked in %.1f ms\n", size, settings.cubemap->levels.size(),
                 msSince(bake_start));
   }
-  if (request.method == render::Method::kIsd) {
+  if (request.method == render::Method::kIsd && needs_filter_setup) {
     render::IsdTableTiming table_timing;
     settings.isd = render::makeIsdSetup(lmax, band_limited.coefficients,
                                 variant_name == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated,
                                 &table_timing);
     std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
+    if (adaptive != "off") {
+      render::AdaptiveIsdTiming adaptive_timing;
+      render::addAdaptiveIsd(settings, adaptive_params, &adaptive_timing);
+      std::printf("adaptive ISD (%s, tolerance %g): path table and bucket setups in %.1f ms (%s)\n",
+                  adaptive == "on" ? "delta, cubature, ISD ladder" : "delta and ISD ladder", adaptive_params.tolerance,
+                  adaptive_timing.ms, adaptive_timing.description.c_str());
+    }
   }
 
   gpu::ContextOptions options;
@@ -226,15 +256,16 @@ int runRender(const Words& words) {
   start = std::chrono::steady_clock::now();
   render::Renderer renderer(context, inputs.scene, *shading_envmap, settings);
   double setup_ms = msSince(start);
-  if (request.method == render::Method::kIsd)
-    std::printf("ISD shader (%s): %s\n", variant_name.c_str(),
+  if (settings.isd)
+    std::printf("ISD shaders (%s, %d pipelines, set up in %.0f ms): %s\n", variant_name.c_str(),
+                renderer.isdPipelineCount(), setup_ms,
                 variant_name == "generic" ? "built with the project"
                 : renderer.isdShaderFromCache()
-                    ? "reused from the cache"
+                    ? "SPIR-V reused from the cache"
                     : ("generated and compiled in " + std::to_string(static_cast<int>(renderer.isdShaderGenerationMs())) +
                        " ms").c_str());
 
-  if (request.method == render::Method::kCubemap)
+  if (settings.cubemap)
     std::printf("cube map: %.0fx anisotropic filtering%s\n", renderer.cubemapAnisotropy(),
                 renderer.cubemapAnisotropy() == 1.0f && context.deviceName().find("llvmpipe") != std::string::npos
                     ? " (off: llvmpipe's anisotropic cube filtering is wrong, docs/method.md)"
@@ -253,7 +284,8 @@ int runRender(const Words& words) {
 
   if (exr_path) io::writeExr(*exr_path, image);
   if (png_path) io::writePng(*png_path, image, static_cast<float>(exposure));
-  if (args.has("aov")) writeAovs(*args.get("aov"), renderer.readKernelImages());
+  if (args.has("aov") && renderer.hasCurvaturePass()) writeAovs(*args.get("aov"), renderer.readKernelImages());
+  if (args.has("aov") && !renderer.hasCurvaturePass()) std::printf("no AOVs: the scene has no mirror pixels to filter\n");
   std::printf("rendered %dx%d, method %s: load %.1f ms, GPU setup %.1f ms, frame %.1f ms%s", width, height,
               methodName(request).c_str(), load_ms, setup_ms, median.frame_ms, frames > 1 ? " (median)" : "");
   if (request.method == render::Method::kSsaa)
@@ -261,9 +293,10 @@ int runRender(const Words& words) {
   else
     std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f, FXAA %.1f ms)\n", median.gbuffer_ms,
                 median.shade_ms, median.curvature_ms, median.isd_ms, median.fxaa_ms);
-  if (request.method == render::Method::kIsd)
+  if (settings.isd && !settings.adaptive_paths)
     std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",
                 median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);
+  if (settings.adaptive_paths) std::printf("%s\n", render::adaptiveStatistics(*settings.adaptive_paths, median).c_str());
   if (exr_path) std::printf("wrote %s\n", exr_path->string().c_str());
   if (png_path) std::printf("wrote %s\n", png_path->string().c_str());
   return 0;

@@ -17,8 +17,7 @@ ComputePass::ComputePass(gpu::Context& context, std::span<const uint32_t> spirv,
   descriptors_ = gpu::DescriptorSet(context, set_layout_.get(), bindings);
 }
 
-void ComputePass::record(VkCommandBuffer cmd, std::span<const std::byte> push_bytes, uint32_t width,
-                         uint32_t height) const {
+void ComputePass::bindAndPush(VkCommandBuffer cmd, std::span<const std::byte> push_bytes) const {
   if (push_bytes.size() != push_constant_bytes_)
     throw Error(ExitCode::kInternal, "compute pass pushed " + std::to_string(push_bytes.size()) + " bytes, expects " +
                                          std::to_string(push_constant_bytes_));
@@ -28,8 +27,19 @@ void ComputePass::record(VkCommandBuffer cmd, std::span<const std::byte> push_by
   if (!push_bytes.empty())
     vkCmdPushConstants(cmd, pipeline_layout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        static_cast<uint32_t>(push_bytes.size()), push_bytes.data());
+}
+
+void ComputePass::record(VkCommandBuffer cmd, std::span<const std::byte> push_bytes, uint32_t width,
+                         uint32_t height) const {
+  bindAndPush(cmd, push_bytes);
   const uint32_t tile = shared::kTileSize;
   vkCmdDispatch(cmd, (width + tile - 1) / tile, (height + tile - 1) / tile, 1);
+}
+
+void ComputePass::recordIndirect(VkCommandBuffer cmd, std::span<const std::byte> push_bytes, VkBuffer args,
+                                 VkDeviceSize offset) const {
+  bindAndPush(cmd, push_bytes);
+  vkCmdDispatchIndirect(cmd, args, offset);
 }
 
 void computeToComputeBarrier(VkCommandBuffer cmd) {

@@ -1,5 +1,5 @@
-// A full-screen compute pass: one pipeline, one descriptor set, dispatched over the image in
-// kTileSize x kTileSize workgroups. The passes (shading, curvature, ISD) differ only in their
+// A compute pass: one pipeline, one descriptor set, dispatched over the image in kTileSize x
+// kTileSize workgroups or indirectly over a pixel list. The passes (shading, curvature, ISD) differ only in their
 // shader and bindings, so this is written once.
 #pragma once
 
@@ -20,8 +20,13 @@ class ComputePass {
   gpu::DescriptorSet& descriptors() { return descriptors_; }
   // Binds, pushes `push_bytes` (may be empty) and dispatches over width x height pixels.
   void record(VkCommandBuffer cmd, std::span<const std::byte> push_bytes, uint32_t width, uint32_t height) const;
+  // Binds, pushes and dispatches the workgroup count a shader wrote at `offset` of `args`.
+  void recordIndirect(VkCommandBuffer cmd, std::span<const std::byte> push_bytes, VkBuffer args,
+                      VkDeviceSize offset) const;
 
  private:
+  void bindAndPush(VkCommandBuffer cmd, std::span<const std::byte> push_bytes) const;
+
   gpu::DeviceHandle<VkDescriptorSetLayout> set_layout_;
   gpu::DeviceHandle<VkPipelineLayout> pipeline_layout_;
   gpu::DeviceHandle<VkPipeline> pipeline_;

@@ -1,6 +1,10 @@
 #include "render/curvature_pass.h"
 
 #include <array>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
 
 #include "shaders/curvature_comp.spv.h"
 #include "shared.h"
@@ -8,11 +12,12 @@
 namespace isd::render {
 
 CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const gpu::Buffer& uniforms,
-                             uint32_t width, uint32_t height)
-    : width_(width), height_(height) {
+                             uint32_t width, uint32_t height, const PixelLists& lists,
+                             const sh::AdaptivePathTable* paths)
+    : lists_(lists) {
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
-  kernel_axis_ = gpu::Image(context, width, height, format, usage);
+  kernel_axis_ = gpu::Image(context, width, height, format, usage | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
   kernel_major_ = gpu::Image(context, width, height, format, usage);
   normal_dx_ = gpu::Image(context, width, height, format, usage);
   normal_dy_ = gpu::Image(context, width, height, format, usage);
@@ -21,7 +26,19 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   gpu::makeGeneral(context, {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_});
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
+  std::vector<uint32_t> path_of_cell{0};
+  if (paths) {
+    for (uint32_t path : paths->path)
+      if (shared::kFirstPathList + path >= static_cast<uint32_t>(shared::kMaxPixelLists))
+        throw Error(ExitCode::kInternal, "adaptive path " + std::to_string(path) + " has no pixel list");
+    path_of_cell = paths->path;
+    push_.paths = glm::ivec4(1, paths->params.sigma_count, paths->params.aspect_count, 0);
+    push_.path_grid = glm::vec4(paths->logSigmaMin(), paths->logSigmaStep(), 0.0f, 0.0f);
+  }
+  paths_ = gpu::Buffer::createWithData(context, path_of_cell.data(), path_of_cell.size() * sizeof(uint32_t),
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+
+  const std::array<VkDescriptorSetLayoutBinding, 12> bindings{{
       computeBinding(shared::kBindingCurvatureUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
       computeBinding(shared::kBindingCurvaturePosition, storage),
       computeBinding(shared::kBindingCurvatureNormal, storage),
@@ -32,8 +49,10 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
       computeBinding(shared::kBindingNormalDy, storage),
       computeBinding(shared::kBindingReflectionDx, storage),
       computeBinding(shared::kBindingReflectionDy, storage),
+      computeBinding(shared::kBindingCurvatureLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingCurvaturePaths, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  pass_ = ComputePass(context, kSpirv_curvature_comp, bindings, 0);
+  pass_ = ComputePass(context, kSpirv_curvature_comp, bindings, sizeof(shared::CurvaturePush));
   gpu::DescriptorSet& set = pass_.descriptors();
   const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
   set.writeBuffer(shared::kBindingCurvatureUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms.get(),
@@ -47,8 +66,22 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   set.writeImage(shared::kBindingNormalDy, storage, normal_dy_.view(), general);
   set.writeImage(shared::kBindingReflectionDx, storage, reflection_dx_.view(), general);
   set.writeImage(shared::kBindingReflectionDy, storage, reflection_dy_.view(), general);
+  set.writeBuffer(shared::kBindingCurvatureLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists.buffer().get(),
+                  lists.buffer().size());
+  set.writeBuffer(shared::kBindingCurvaturePaths, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, paths_.get(), paths_.size());
 }
 
-void CurvaturePass::record(VkCommandBuffer cmd) const { pass_.record(cmd, {}, width_, height_); }
+void CurvaturePass::record(VkCommandBuffer cmd) const {
+  const VkClearColorValue zero{};
+  VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdClearColorImage(cmd, kernel_axis_.get(), VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
+  VkMemoryBarrier cleared{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  cleared.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  cleared.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &cleared, 0,
+                       nullptr, 0, nullptr);
+  pass_.recordIndirect(cmd, std::as_bytes(std::span(&push_, 1)), lists_.buffer().get(),
+                       PixelLists::recordOffset(shared::kMirrorList));
+}
 
 }  // namespace isd::render

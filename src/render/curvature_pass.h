@@ -5,19 +5,24 @@
 //   normalDx(), normalDy(): xyz = dn/dx, dn/dy per pixel, w = 1 when that difference was usable
 //   reflectionDx(), reflectionDy(): xyz = dr/dx, dr/dy (for the cube map's textureGrad)
 // The kernel frame is R = [t, r x t, r] (canonical kernel: centre +z, major axis +x).
+// It runs over the mirror-pixel list only; kernelAxis() is cleared first, so xyz = 0 marks every
+// other pixel (the other images are undefined there). Given an adaptive path table it also sorts
+// the pixels into the path lists (shared::kFirstPathList + path).
 #pragma once
 
 #include "gpu/buffer.h"
 #include "gpu/image.h"
 #include "render/compute_pass.h"
 #include "render/gbuffer_pass.h"
+#include "render/pixel_lists.h"
+#include "sh/adaptive_paths.h"
 
 namespace isd::render {
 
 class CurvaturePass {
  public:
   CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const gpu::Buffer& uniforms, uint32_t width,
-                uint32_t height);
+                uint32_t height, const PixelLists& lists, const sh::AdaptivePathTable* paths);
 
   void record(VkCommandBuffer cmd) const;
 
@@ -29,7 +34,9 @@ class CurvaturePass {
   const gpu::Image& reflectionDy() const { return reflection_dy_; }
 
  private:
-  uint32_t width_, height_;
+  const PixelLists& lists_;
+  shared::CurvaturePush push_{};
+  gpu::Buffer paths_;
   gpu::Image kernel_axis_, kernel_major_, normal_dx_, normal_dy_, reflection_dx_, reflection_dy_;
   ComputePass pass_;
 };

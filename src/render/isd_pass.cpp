@@ -23,8 +23,9 @@ std::vector<float> groupWeightsByFour(const IsdTableData& table) {
 
 IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                  const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env,
-                 IsdVariant variant, const std::filesystem::path& shader_cache_dir)
-    : width_(output.width()), height_(output.height()) {
+                 IsdVariant variant, const std::filesystem::path& shader_cache_dir, const PixelLists& lists,
+                 int mode, int list)
+    : lists_(lists), list_(list) {
   const int directions = 2 * table.lmax + 1;
   if (env.lmax != table.lmax || static_cast<int>(table.directions.size()) != directions ||
       table.weights.size() < static_cast<size_t>(table.sigma_count) * table.aspect_count * (table.lmax + 1) * directions ||
@@ -34,7 +35,7 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   shared::IsdParams params{};
   params.grid = glm::ivec4(table.sigma_count, table.aspect_count, directions, table.lmax);
   params.range = glm::vec4(table.log_sigma_min, table.log_sigma_step, table.aspect_min, table.aspect_step);
-  params.size = glm::ivec4(width_, height_, 0, 0);
+  params.size = glm::ivec4(output.width(), output.height(), list, 0);
   std::vector<glm::vec4> env_rgb;
   for (const auto& c : env.rgb) env_rgb.emplace_back(c[0], c[1], c[2], 0.0f);
 
@@ -51,7 +52,7 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                        gpu::Buffer::Memory::kHostVisible);
 
-  const std::array<VkDescriptorSetLayoutBinding, 9> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
       computeBinding(shared::kBindingIsdParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
       computeBinding(shared::kBindingIsdKernelAxis, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
       computeBinding(shared::kBindingIsdKernelMajor, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
@@ -61,10 +62,11 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
       computeBinding(shared::kBindingIsdEnv, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingIsdOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
       computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingIsdLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  int32_t lmax_constant = table.lmax;
-  VkSpecializationMapEntry entry{0, 0, sizeof(int32_t)};
-  VkSpecializationInfo specialization{1, &entry, sizeof(int32_t), &lmax_constant};
+  const int32_t constants[2] = {table.lmax, mode};
+  const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}};
+  VkSpecializationInfo specialization{2, entries, sizeof(constants), constants};
   if (variant == IsdVariant::kGenerated && table.lmax > kMaxGeneratedDegree)
     throw Error(ExitCode::kUsage, "the generated ISD shader goes up to L = " + std::to_string(kMaxGeneratedDegree) +
                                       " (lavapipe's compile time explodes beyond); use the generic variant");
@@ -90,6 +92,7 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   set.writeBuffer(shared::kBindingIsdEnv, storage_buffer, env_.get(), env_.size());
   set.writeImage(shared::kBindingIsdOutput, storage_image, output.view(), general);
   set.writeBuffer(shared::kBindingIsdStats, storage_buffer, stats_.get(), stats_.size());
+  set.writeBuffer(shared::kBindingIsdLists, storage_buffer, lists.buffer().get(), lists.buffer().size());
 }
 
 void IsdPass::record(VkCommandBuffer cmd) const {
@@ -99,7 +102,7 @@ void IsdPass::record(VkCommandBuffer cmd) const {
   barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0,
                        nullptr, 0, nullptr);
-  pass_.record(cmd, {}, width_, height_);
+  pass_.recordIndirect(cmd, {}, lists_.buffer().get(), PixelLists::recordOffset(list_));
   VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   to_host.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
   to_host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;

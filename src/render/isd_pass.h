@@ -1,6 +1,9 @@
 // The ISD pass (shaders/isd.comp): integrates the envmap's SH against each mirror pixel's
 // anisotropic Gaussian through the precomputed decomposition table. Reads the curvature pass's
-// kernel images and overwrites mirror pixels of the output; counts the path each pixel took.
+// kernel images and overwrites the output at the pixels of one pixel list; counts the path each
+// pixel took. `mode` (shared::kIsdMode*) is what this dispatch evaluates: plain ISD over the
+// mirror list, or one adaptive path over its own list (the table and env then hold that path's
+// degree).
 #pragma once
 
 #include <array>
@@ -12,6 +15,7 @@
 #include "render/compute_pass.h"
 #include "render/curvature_pass.h"
 #include "render/gbuffer_pass.h"
+#include "render/pixel_lists.h"
 #include "sh/sh_coefficients.h"
 
 namespace isd::render {
@@ -43,7 +47,7 @@ class IsdPass {
  public:
   IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
           const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env, IsdVariant variant,
-          const std::filesystem::path& shader_cache_dir);
+          const std::filesystem::path& shader_cache_dir, const PixelLists& lists, int mode, int list);
 
   // Zeroes the path counters and dispatches.
   void record(VkCommandBuffer cmd) const;
@@ -52,7 +56,8 @@ class IsdPass {
   bool shaderFromCache() const { return shader_from_cache_; }
 
  private:
-  uint32_t width_, height_;
+  const PixelLists& lists_;
+  int list_;
   gpu::Buffer params_, directions_, weights_, env_, stats_;
   ComputePass pass_;
   double shader_generation_ms_ = 0;

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <string>
@@ -39,15 +40,66 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   uniforms_ = gpu::Buffer(context, sizeof(shared::ShadeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::Buffer::Memory::kHostVisible);
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
-  shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_);
+  lists_ = std::make_unique<PixelLists>(context, width, height);
+  shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_, *lists_);
   if (settings.fxaa) fxaa_ = std::make_unique<FxaaPass>(context, output_, settings.exposure);
+  const sh::AdaptivePathTable* paths =
+      settings.isd && settings.adaptive_paths ? &*settings.adaptive_paths : nullptr;
+  has_mirrors_ = sceneHasMirrors(scene, settings.mirror_mode);
+  // A scene without mirror surfaces has nothing to filter: no curvature, ISD or cube-map pipeline.
+  if (!has_mirrors_) return;
   if (settings.isd || settings.cubemap)
-    curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height);
+    curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height, *lists_, paths);
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
-  if (settings.isd) {
-    isd_ = std::make_unique<IsdPass>(context, *gbuffer_, *curvature_, output_, settings.isd->table,
-                                     settings.isd->env, settings.isd->variant, settings.isd->shader_cache_dir);
+  if (settings.isd) createIsdPasses(context, *settings.isd, paths);
+}
+
+void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {
+  auto make = [&](const IsdSetup& setup, int mode, int list) {
+    return std::make_unique<IsdPass>(context, *gbuffer_, *curvature_, output_, setup.table, setup.env, setup.variant,
+                                     setup.shader_cache_dir, *lists_, mode, list);
+  };
+  if (!paths) {
+    isd_ = make(full, shared::kIsdModePlain, shared::kMirrorList);
+    return;
   }
+  // Only the paths the table can choose get a pipeline.
+  std::vector<bool> used(shared::kMaxPixelLists, false);
+  for (uint32_t path : paths->path) used[path] = true;
+  for (uint32_t path = 0; path < used.size(); ++path) {
+    if (!used[path]) continue;
+    const int list = shared::kFirstPathList + static_cast<int>(path);
+    if (path == sh::kPathDelta || path == sh::kPathCubature) {
+      path_passes_.push_back({path, make(full, path == sh::kPathDelta ? shared::kIsdModeDelta : shared::kIsdModeCubature, list)});
+      continue;
+    }
+    const size_t bucket = path - sh::kPathIsdBase;
+    const bool top = bucket + 1 == paths->bucket_degrees.size();
+    const IsdSetup* setup = top ? &full : nullptr;
+    if (!top && bucket < settings_.isd_buckets.size() && settings_.isd_buckets[bucket]) setup = &*settings_.isd_buckets[bucket];
+    if (!setup || setup->table.lmax != paths->bucket_degrees[bucket])
+      throw Error(ExitCode::kInternal, "adaptive ISD: no setup of degree " + std::to_string(paths->bucket_degrees[bucket]));
+    path_passes_.push_back({path, make(*setup, shared::kIsdModeTable, list)});
+  }
+}
+
+double Renderer::isdShaderGenerationMs() const {
+  double ms = isd_ ? isd_->shaderGenerationMs() : 0.0;
+  for (const PathPass& p : path_passes_) ms += p.pass->shaderGenerationMs();
+  return ms;
+}
+
+bool Renderer::isdShaderFromCache() const {
+  bool cached = !isd_ || isd_->shaderFromCache();
+  for (const PathPass& p : path_passes_) cached = cached && p.pass->shaderFromCache();
+  return cached;
+}
+
+bool sceneHasMirrors(const scene::Scene& scene, int mirror_mode) {
+  return !scene.indices.empty() &&
+         (mirror_mode == shared::kMirrorAll ||
+          std::any_of(scene.materials.begin(), scene.materials.end(),
+                      [](const scene::Material& m) { return m.metallic >= 0.5f; }));
 }
 
 glm::vec2 ssaaOffset(int i, int j, int n) {
@@ -98,35 +150,60 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
         for (int i = 0; i < n; ++i) recordSample(cmd, camera, ssaaOffset(i, j, n), weight, i + j > 0);
     });
   } else {
-    if ((request.method == Method::kIsd && !isd_) || (request.method == Method::kCubemap && !cubemap_))
+    const bool filtered = has_mirrors_ && (request.method == Method::kIsd || request.method == Method::kCubemap);
+    if (filtered && ((request.method == Method::kIsd && !isd_ && path_passes_.empty()) ||
+                     (request.method == Method::kCubemap && !cubemap_)))
       throw Error(ExitCode::kInternal, "the renderer was configured without this method");
     shared::GbufferPush push{};
     push.view_projection = camera.view_projection;
     local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) { gbuffer_->record(cmd, push); });
     local.shade_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      if (filtered) lists_->recordReset(cmd);
       VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
       barrier.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
       barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
       vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
                            &barrier, 0, nullptr, 0, nullptr);
       shared::ShadePush shade_push{};
-      shade_push.accumulate = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+      shade_push.accumulate = glm::vec4(1.0f, 0.0f, filtered ? 1.0f : 0.0f, 0.0f);
       shade_->record(cmd, shade_push);
     });
-    if (request.method == Method::kIsd || request.method == Method::kCubemap) {
+    if (filtered) {
       // Each compute pass is its own submission: lavapipe's compute timestamps are wrong, fences are not.
       local.curvature_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
         computeToComputeBarrier(cmd);
+        PixelLists::recordAppendBarrier(cmd);
         curvature_->record(cmd);
       });
-      local.isd_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
-        computeToComputeBarrier(cmd);
-        if (request.method == Method::kIsd)
-          isd_->record(cmd);
-        else
-          cubemap_->record(cmd);
-      });
-      if (request.method == Method::kIsd) local.isd_paths = isd_->pathCounts();
+      auto filter = [&](auto record) {
+        return context_.submitAndWait([&](VkCommandBuffer cmd) {
+          computeToComputeBarrier(cmd);
+          PixelLists::recordAppendBarrier(cmd);
+          record(cmd);
+        });
+      };
+      if (request.method == Method::kCubemap) {
+        local.isd_ms = filter([&](VkCommandBuffer cmd) { cubemap_->record(cmd); });
+      } else if (isd_) {
+        local.isd_ms = filter([&](VkCommandBuffer cmd) { isd_->record(cmd); });
+        local.isd_paths = isd_->pathCounts();
+      } else {
+        for (const PathPass& p : path_passes_) {
+          const double ms = filter([&](VkCommandBuffer cmd) { p.pass->record(cmd); });
+          local.path_ms[p.path] = ms;
+          local.isd_ms += ms;
+          if (p.path >= sh::kPathIsdBase) {
+            IsdPathCounts counts = p.pass->pathCounts();
+            local.isd_paths.delta += counts.delta;
+            local.isd_paths.table += counts.table;
+            local.isd_paths.clamped_top += counts.clamped_top;
+          }
+        }
+      }
+      const auto counts = lists_->counts();
+      local.mirror_pixels = counts[shared::kMirrorList];
+      for (int path = 0; path + shared::kFirstPathList < shared::kMaxPixelLists; ++path)
+        local.path_pixels[path] = counts[shared::kFirstPathList + path];
     }
     local.frame_ms = local.gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
   }
@@ -145,13 +222,18 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
 }
 
 KernelImages Renderer::readKernelImages() {
-  if (!curvature_) throw Error(ExitCode::kInternal, "kernel images exist only for the ISD method");
+  if (!curvature_) throw Error(ExitCode::kInternal, "kernel images exist only for the ISD and cube-map methods on scenes with mirrors");
   const int w = settings_.width, h = settings_.height;
   auto fetch = [&](const gpu::Image& image) { return gpu::downloadRgba32f(context_, image, VK_IMAGE_LAYOUT_GENERAL); };
   std::vector<float> axis = fetch(curvature_->kernelAxis()), major = fetch(curvature_->kernelMajor());
   std::vector<float> dndx = fetch(curvature_->normalDx()), dndy = fetch(curvature_->normalDy());
   std::vector<float> position = fetch(gbuffer_->position());
   KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h)};
+  // The curvature pass writes mirror pixels only; elsewhere the other images are undefined.
+  for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
+    if (axis[4 * i] == 0.0f && axis[4 * i + 1] == 0.0f && axis[4 * i + 2] == 0.0f)
+      for (std::vector<float>* image : {&major, &dndx, &dndy})
+        for (int c = 0; c < 4; ++c) (*image)[4 * i + c] = 0.0f;
   auto is_mirror = [&](int x, int y) {
     size_t i = static_cast<size_t>(y) * w + x;
     return axis[4 * i] != 0.0f || axis[4 * i + 1] != 0.0f || axis[4 * i + 2] != 0.0f;

@@ -21,6 +21,7 @@
 #include "render/gbuffer_pass.h"
 #include "render/gpu_scene.h"
 #include "render/isd_pass.h"
+#include "render/pixel_lists.h"
 #include "render/shade_pass.h"
 #include "scene/scene.h"
 
@@ -41,6 +42,12 @@ struct RenderSettings {
   // Band 0-2 SH of the envmap convolved with the clamped cosine / pi (for diffuse surfaces).
   std::array<glm::vec3, 9> irradiance_sh{};
   std::optional<IsdSetup> isd;  // set to enable Method::kIsd (builds the curvature and ISD passes)
+  // Adaptive ISD (src/sh/adaptive_paths.h): with a path table, Method::kIsd sorts mirror pixels
+  // into paths and runs one pass per path in use: delta and cubature with `isd` (degree L), ISD
+  // bucket b with isd_buckets[b] (its degree's table and the env truncated to it; the last
+  // bucket is `isd` itself and may be left empty). Without it, plain ISD.
+  std::optional<sh::AdaptivePathTable> adaptive_paths;
+  std::vector<std::optional<IsdSetup>> isd_buckets;
   std::optional<CubeFaces> cubemap;  // set to enable Method::kCubemap (curvature + cube-map passes)
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   float exposure = 1.0f;        // the display transform FXAA runs after
@@ -62,7 +69,11 @@ struct FrameTimings {
   double fxaa_ms = 0;       // tonemap + FXAA
   double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
-  IsdPathCounts isd_paths;  // isd
+  IsdPathCounts isd_paths;  // isd: plain ISD's per-pixel decisions, summed over table passes
+  // Adaptive ISD: pixels and fence-timed milliseconds of each path (index sh::kPath*).
+  std::array<uint32_t, shared::kMaxPixelLists> path_pixels{};
+  std::array<double, shared::kMaxPixelLists> path_ms{};
+  uint32_t mirror_pixels = 0;  // isd, cubemap: the listed mirror pixels
 };
 
 constexpr int kMaxSsaa = 32;
@@ -89,12 +100,16 @@ class Renderer {
 
   ImageRGB render(const CameraFrame& camera, const FrameRequest& request = {}, FrameTimings* timings = nullptr);
   KernelImages readKernelImages();
-  double isdShaderGenerationMs() const { return isd_ ? isd_->shaderGenerationMs() : 0.0; }
-  bool isdShaderFromCache() const { return isd_ && isd_->shaderFromCache(); }
+  double isdShaderGenerationMs() const;
+  bool isdShaderFromCache() const;  // every ISD shader of this renderer came from the cache
+  bool hasMirrors() const { return has_mirrors_; }  // false: isd and cubemap render as none
+  bool hasCurvaturePass() const { return curvature_ != nullptr; }
+  int isdPipelineCount() const { return (isd_ ? 1 : 0) + static_cast<int>(path_passes_.size()); }
   float cubemapAnisotropy() const { return cubemap_ ? cubemap_->anisotropy() : 0.0f; }
 
  private:
   void writeUniforms(const CameraFrame& camera);
+  void createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths);
   void recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
                     bool accumulate) const;
   // FXAA's output is display-encoded; it is mapped back to linear so every method's image is linear.
@@ -102,6 +117,7 @@ class Renderer {
 
   gpu::Context& context_;
   RenderSettings settings_;
+  bool has_mirrors_ = false;
   GpuScene scene_;
   EnvmapTexture envmap_;
   gpu::Buffer uniforms_;  // shared::ShadeUniforms, host visible
@@ -109,10 +125,19 @@ class Renderer {
   std::unique_ptr<GbufferPass> gbuffer_;
   std::unique_ptr<ShadePass> shade_;
   std::unique_ptr<CurvaturePass> curvature_;
-  std::unique_ptr<IsdPass> isd_;
+  std::unique_ptr<PixelLists> lists_;
+  std::unique_ptr<IsdPass> isd_;  // plain ISD
+  struct PathPass {
+    uint32_t path;
+    std::unique_ptr<IsdPass> pass;
+  };
+  std::vector<PathPass> path_passes_;  // adaptive ISD, one per path the table uses
   std::unique_ptr<CubemapPass> cubemap_;
   std::unique_ptr<FxaaPass> fxaa_;
 };
+
+// Whether any surface of `scene` is a mirror under `mirror_mode` (shared::kMirror*).
+bool sceneHasMirrors(const scene::Scene& scene, int mirror_mode);
 
 // Checks a requested resolution against the documented limit (16384) and the device's limits;
 // throws isd::Error(kUsage or kDeviceLimit) with the numbers.

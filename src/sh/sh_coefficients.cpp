@@ -1,5 +1,6 @@
 #include "sh/sh_coefficients.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -44,6 +45,15 @@ void validateCoefficients(const ShCoefficientsRGB& coefficients, const char* wha
       if (!std::isfinite(value))
         throw isd::Error(isd::ExitCode::kBadEnvmap, std::string(what) + ": coefficient " +
                                                         std::to_string(i) + " is not finite");
+}
+
+ShCoefficientsRGB truncateCoefficients(const ShCoefficientsRGB& coefficients, int degree) {
+  if (degree < 0 || degree > coefficients.lmax)
+    throw Error(ExitCode::kInternal, "cannot truncate degree " + std::to_string(coefficients.lmax) + " SH to " +
+                                         std::to_string(degree));
+  ShCoefficientsRGB out(degree, coefficients.window);
+  std::copy(coefficients.rgb.begin(), coefficients.rgb.begin() + shCount(degree), out.rgb.begin());
+  return out;
 }
 
 }  // namespace isd::sh

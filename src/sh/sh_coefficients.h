@@ -29,6 +29,9 @@ ShCoefficientsRGB applyWindow(const ShCoefficientsRGB& coefficients, Window wind
 // E_L(s) = sum_lk e_l^k y_l^k(s) at a unit SH-frame direction, in double.
 std::array<double, 3> evaluateExpansion(const ShCoefficientsRGB& coefficients, Vec3 s);
 
+// The first bands up to `degree` (<= lmax): E_L with every band above `degree` dropped.
+ShCoefficientsRGB truncateCoefficients(const ShCoefficientsRGB& coefficients, int degree);
+
 // Throws isd::Error(kBadEnvmap) naming `what` if the count does not match lmax or a value is
 // not finite.
 void validateCoefficients(const ShCoefficientsRGB& coefficients, const char* what);
