@@ -2,7 +2,7 @@
 # `render` says why it cannot run.
 set(ISD_APP_SOURCES main.cpp args.cpp cmd_metrics.cpp cmd_make_assets.cpp)
 if(ISD_WITH_VULKAN)
-  list(APPEND ISD_APP_SOURCES cmd_render.cpp render_inputs.cpp)
+  list(APPEND ISD_APP_SOURCES cmd_render.cpp render_inputs.cpp precompute.cpp)
 else()
   list(APPEND ISD_APP_SOURCES cmd_render_without_vulkan.cpp)
 endif()

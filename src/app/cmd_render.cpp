@@ -12,6 +12,7 @@
 #include "render/isd_shader_source.h"
 #include "render/isd_table.h"
 #include "render/adaptive_isd.h"
+#include "app/precompute.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
@@ -45,7 +46,8 @@ constexpr const char* kRenderHelp =
     "  --fxaa-preset 12|39          FXAA preset (default 12; 39 is extreme quality)\n"
     "  --env-mode sh|full           sh: every method sees the windowed band-limited E_L (default);\n"
     "                               full: the original envmap, bilinear (none and ssaa only)\n"
-    "  --lmax L                     SH degree of E_L (1..40, default 15)\n"
+    "  --lmax L|auto                SH degree of E_L (1..40, default 15); auto: the smallest L (<= 30)\n"
+    "                               dropping at most --lmax-tolerance of the tonemapped envmap's energy (default 0.05)\n"
     "  --window hann|lanczos|none   window applied to the SH coefficients (default hann)\n"
     "  --isd-variant auto|generated|generic  generated: constants baked into a run-time compiled\n"
     "                               shader (fast on lavapipe, L <= 30); generic: loops over buffers;\n"
@@ -133,7 +135,7 @@ int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
              "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
-             "fxaa-preset", "orbit", "adaptive", "tolerance"},
+             "fxaa-preset", "orbit", "adaptive", "tolerance", "lmax-tolerance"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);
@@ -152,17 +154,23 @@ int runRender(const Words& words) {
     throw Error(ExitCode::kUsage, "--env-mode must be 'sh' or 'full' (got '" + env_mode + "')");
   if (env_mode == "full" && request.method == render::Method::kIsd)
     throw Error(ExitCode::kUsage, "--method isd integrates the SH envmap: use --env-mode sh");
-  const int lmax = args.getInt("lmax", 15);
-  if (lmax < 1 || lmax > render::kMaxIsdDegree)
-    throw Error(ExitCode::kUsage, "--lmax must be in 1.." + std::to_string(render::kMaxIsdDegree));
-  const sh::Window window = sh::parseWindow(args.getString("window", "hann"));
-  std::string variant_name = args.getString("isd-variant", "auto");
-  if (variant_name != "auto" && variant_name != "generated" && variant_name != "generic")
+  PrecomputeOptions precompute_options;
+  precompute_options.method = request.method;
+  precompute_options.env_full = env_mode == "full";
+  const std::string lmax_text = args.getString("lmax", "15");
+  precompute_options.lmax = lmax_text == "auto" ? 0 : args.getInt("lmax", 15);
+  if (lmax_text != "auto" && (precompute_options.lmax < 1 || precompute_options.lmax > render::kMaxIsdDegree))
+    throw Error(ExitCode::kUsage, "--lmax must be 'auto' or in 1.." + std::to_string(render::kMaxIsdDegree));
+  precompute_options.lmax_tolerance = args.getDouble("lmax-tolerance", 0.05);
+  if (!(precompute_options.lmax_tolerance > 0.0 && precompute_options.lmax_tolerance < 1.0))
+    throw Error(ExitCode::kUsage, "--lmax-tolerance must be in (0, 1)");
+  if (args.has("lmax-tolerance") && lmax_text != "auto")
+    throw Error(ExitCode::kUsage, "--lmax-tolerance goes with --lmax auto");
+  precompute_options.window = sh::parseWindow(args.getString("window", "hann"));
+  precompute_options.variant = args.getString("isd-variant", "auto");
+  if (precompute_options.variant != "auto" && precompute_options.variant != "generated" &&
+      precompute_options.variant != "generic")
     throw Error(ExitCode::kUsage, "--isd-variant must be 'auto', 'generated' or 'generic'");
-  if (variant_name == "auto") variant_name = lmax <= render::kMaxGeneratedDegree ? "generated" : "generic";
-  if (variant_name == "generated" && lmax > render::kMaxGeneratedDegree)
-    throw Error(ExitCode::kUsage, "--isd-variant generated goes up to --lmax " +
-                                      std::to_string(render::kMaxGeneratedDegree) + " (see --help)");
   const int frames = args.getInt("frames", 1);
   if (frames < 1 || frames > 1000) throw Error(ExitCode::kUsage, "--frames must be in 1..1000");
   const std::string mirror = args.getString("mirror", "all");
@@ -171,15 +179,14 @@ int runRender(const Words& words) {
   if (args.has("aov") && request.method != render::Method::kIsd && request.method != render::Method::kCubemap)
     throw Error(ExitCode::kUsage, "--aov shows the ISD kernel: use it with --method isd");
 
-  const std::string adaptive = args.getString("adaptive", "on");
+  precompute_options.adaptive = args.getString("adaptive", "on");
+  const std::string& adaptive = precompute_options.adaptive;
   if (adaptive != "on" && adaptive != "off" && adaptive != "bands")
     throw Error(ExitCode::kUsage, "--adaptive must be 'on', 'off' or 'bands' (got '" + adaptive + "')");
   if ((args.has("adaptive") || args.has("tolerance")) && request.method != render::Method::kIsd)
     throw Error(ExitCode::kUsage, "--adaptive and --tolerance go with --method isd");
-  sh::AdaptivePathParams adaptive_params;
-  adaptive_params.tolerance = args.getDouble("tolerance", 0.01);
-  adaptive_params.cubature = adaptive == "on";
-  if (!(adaptive_params.tolerance >= 0.0 && adaptive_params.tolerance <= 1.0))
+  precompute_options.adaptive_params.tolerance = args.getDouble("tolerance", 0.01);
+  if (!(precompute_options.adaptive_params.tolerance >= 0.0 && precompute_options.adaptive_params.tolerance <= 1.0))
     throw Error(ExitCode::kUsage, "--tolerance must be in [0, 1]");
 
   std::optional<std::filesystem::path> exr_path, png_path;
@@ -210,43 +217,10 @@ int runRender(const Words& words) {
   if (filtered && !render::sceneHasMirrors(inputs.scene, settings.mirror_mode))
     std::printf("no mirror surfaces in %s (--mirror %s): no curvature, ISD or cube-map pass is built; the "
                 "image is the plain shading\n", inputs.scene.source.c_str(), mirror.c_str());
-  const bool needs_filter_setup = filtered && render::sceneHasMirrors(inputs.scene, settings.mirror_mode);
-  const ImageRGB* shading_envmap = &inputs.envmap;
-  render::BandLimitedEnv band_limited;
-  if (env_mode == "sh") {
-    band_limited = render::makeBandLimitedEnv(inputs.envmap, lmax, window);
-    shading_envmap = &band_limited.image;
-    std::printf("E_L: lmax %d, window %s: projection %.1f ms, reconstruction %.1f ms\n", lmax,
-                sh::windowName(window), band_limited.project_ms, band_limited.reconstruct_ms);
-  }
-  if (request.method == render::Method::kCubemap && needs_filter_setup) {
-    auto bake_start = std::chrono::steady_clock::now();
-    // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
-    // §7); the full map keeps its own resolution (a quarter of its width per face edge).
-    int size = 1;
-    const int wanted = env_mode == "sh" ? std::max(64, 4 * (lmax + 1)) : std::max(64, inputs.envmap.width / 4);
-    while (size < wanted) size *= 2;
-    if (env_mode == "sh")
-      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::evaluateShAt(band_limited.coefficients, d); });
-    else
-      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::sampleEquirectBilinear(inputs.envmap, d); });
-    std::printf("cube map: %d^2 per face, %zu mips, baked in %.1f ms\n", size, settings.cubemap->levels.size(),
-                msSince(bake_start));
-  }
-  if (request.method == render::Method::kIsd && needs_filter_setup) {
-    render::IsdTableTiming table_timing;
-    settings.isd = render::makeIsdSetup(lmax, band_limited.coefficients,
-                                variant_name == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated,
-                                &table_timing);
-    std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
-    if (adaptive != "off") {
-      render::AdaptiveIsdTiming adaptive_timing;
-      render::addAdaptiveIsd(settings, adaptive_params, &adaptive_timing);
-      std::printf("adaptive ISD (%s, tolerance %g): path table and bucket setups in %.1f ms (%s)\n",
-                  adaptive == "on" ? "delta, cubature, ISD ladder" : "delta and ISD ladder", adaptive_params.tolerance,
-                  adaptive_timing.ms, adaptive_timing.description.c_str());
-    }
-  }
+  const Precomputed precomputed = precompute(precompute_options, inputs, settings);
+  const ImageRGB* shading_envmap = env_mode == "sh" ? &precomputed.band_limited.image : &inputs.envmap;
+  const std::string& variant_name = precomputed.variant;
+  std::printf("precomputation: %.1f ms\n", precomputed.ms);
 
   gpu::ContextOptions options;
   options.device_substring = args.getString("device", "");

@@ -1,0 +1,97 @@
+#include "app/precompute.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/error.h"
+#include "render/adaptive_isd.h"
+#include "render/derived_cache.h"
+#include "render/envmap_sampling.h"
+#include "render/isd_shader_source.h"
+#include "render/isd_table.h"
+
+namespace isd::app {
+
+int chooseDegree(const std::vector<double>& band_energy, double total, double tolerance, int cap) {
+  double kept = 0.0;
+  for (int l = 0; l < static_cast<int>(band_energy.size()) && l <= cap; ++l) {
+    kept += band_energy[l];
+    if (l >= 1 && total - kept <= tolerance * total) return l;
+  }
+  return cap;
+}
+
+Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings) {
+  Precomputed result;
+  const uint64_t key = render::envmapKey(inputs.envmap);
+  result.lmax = options.lmax;
+  if (options.lmax == 0) {
+    render::CacheReport report;
+    const render::EnvSpectrum spectrum =
+        render::cachedSpectrum(inputs.envmap, key, render::kMaxIsdDegree, &report);
+    result.lmax = chooseDegree(spectrum.band_energy, spectrum.total_energy, options.lmax_tolerance,
+                               options.lmax_auto_cap);
+    double kept = 0.0;
+    for (int l = 0; l <= result.lmax; ++l) kept += spectrum.band_energy[l];
+    std::printf("--lmax auto: L = %d drops %.2f%% of the tonemapped envmap's energy (tolerance %.2f%%, cap %d); "
+                "spectrum %s in %.1f ms\n",
+                result.lmax, 100.0 * (1.0 - kept / spectrum.total_energy), 100.0 * options.lmax_tolerance,
+                options.lmax_auto_cap, report.text.c_str(), report.ms);
+    result.ms += report.ms;
+  }
+  result.variant = options.variant;
+  if (result.variant == "auto") result.variant = result.lmax <= render::kMaxGeneratedDegree ? "generated" : "generic";
+  if (result.variant == "generated" && result.lmax > render::kMaxGeneratedDegree)
+    throw Error(ExitCode::kUsage, "--isd-variant generated goes up to --lmax " +
+                                      std::to_string(render::kMaxGeneratedDegree) + " (see --help)");
+
+  if (!options.env_full) {
+    render::CacheReport report;
+    result.band_limited = render::cachedBandLimitedEnv(inputs.envmap, key, result.lmax, options.window, &report);
+    std::printf("E_L (lmax %d, window %s): %s in %.1f ms\n", result.lmax, sh::windowName(options.window),
+                report.text.c_str(), report.ms);
+    result.ms += report.ms;
+  }
+  const bool filtered = options.method == render::Method::kIsd || options.method == render::Method::kCubemap;
+  if (!filtered || !render::sceneHasMirrors(inputs.scene, settings.mirror_mode)) return result;
+
+  if (options.method == render::Method::kCubemap) {
+    // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
+    // §7); the full map keeps its own resolution (a quarter of its width per face edge).
+    int size = 1;
+    const int wanted = options.env_full ? std::max(64, inputs.envmap.width / 4) : std::max(64, 4 * (result.lmax + 1));
+    while (size < wanted) size *= 2;
+    render::CacheReport report;
+    const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
+    if (options.env_full)
+      settings.cubemap = render::cachedCube(key, "full", size, [&](glm::vec3 d) {
+        return render::sampleEquirectBilinear(inputs.envmap, d);
+      }, &report);
+    else
+      settings.cubemap = render::cachedCube(key, "sh" + std::to_string(result.lmax) + sh::windowName(options.window), size,
+                                            [&](glm::vec3 d) { return render::evaluateShAt(coefficients, d); }, &report);
+    std::printf("cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size, settings.cubemap->levels.size(),
+                report.text.c_str(), report.ms);
+    result.ms += report.ms;
+    return result;
+  }
+
+  render::IsdTableTiming table_timing;
+  const render::IsdVariant variant = result.variant == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated;
+  settings.isd = render::makeIsdSetup(result.lmax, result.band_limited.coefficients, variant, &table_timing);
+  std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
+  result.ms += table_timing.ms;
+  if (options.adaptive != "off") {
+    render::AdaptiveIsdTiming adaptive_timing;
+    sh::AdaptivePathParams params = options.adaptive_params;
+    params.cubature = options.adaptive == "on";
+    render::addAdaptiveIsd(settings, params, &adaptive_timing);
+    std::printf("adaptive ISD (%s, tolerance %g): path table and bucket setups in %.1f ms (%s)\n",
+                params.cubature ? "delta, cubature, ISD ladder" : "delta and ISD ladder", params.tolerance,
+                adaptive_timing.ms, adaptive_timing.description.c_str());
+    result.ms += adaptive_timing.ms;
+  }
+  return result;
+}
+
+}  // namespace isd::app

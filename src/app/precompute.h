@@ -1,0 +1,44 @@
+// The one-off work before the GPU for `isd render` (and anything else that renders): E_L, the
+// --lmax auto choice, the cube map, the ISD tables and the adaptive path table, each through its
+// disk cache (render/derived_cache.h), with one log line per step saying what was reused and
+// what was built, and the total precomputation time.
+#pragma once
+
+#include <string>
+
+#include "app/render_inputs.h"
+#include "render/band_limited_env.h"
+#include "render/renderer.h"
+#include "sh/adaptive_paths.h"
+
+namespace isd::app {
+
+struct PrecomputeOptions {
+  render::Method method = render::Method::kIsd;
+  bool env_full = false;       // --env-mode full
+  int lmax = 15;               // 0: --lmax auto
+  double lmax_tolerance = 0.05;
+  int lmax_auto_cap = 30;      // --lmax auto stays within the fast generated shaders
+  sh::Window window = sh::kDefaultWindow;
+  std::string variant = "auto";  // auto|generated|generic
+  std::string adaptive = "on";   // on|bands|off
+  sh::AdaptivePathParams adaptive_params;
+};
+
+struct Precomputed {
+  int lmax = 0;                      // the degree used (chosen when --lmax auto)
+  std::string variant;               // the ISD shader variant chosen
+  render::BandLimitedEnv band_limited;  // empty for --env-mode full
+  double ms = 0;                     // every step's time
+};
+
+// The smallest L in [1, cap] whose dropped energy (total_energy minus bands 0..L, of the
+// tonemapped envmap: render/derived_cache.h says why) is at most `tolerance` of the total (cap
+// when none is).
+int chooseDegree(const std::vector<double>& band_energy, double total_energy, double tolerance, int cap);
+
+// Fills settings.cubemap / isd / adaptive_paths / isd_buckets as the method needs (none of them
+// for a scene without mirrors) and returns E_L.
+Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings);
+
+}  // namespace isd::app
