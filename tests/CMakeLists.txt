@@ -20,6 +20,7 @@ add_subdirectory(sh)
 add_subdirectory(content)
 add_subdirectory(scene)
 if(ISD_WITH_VULKAN)
+  add_subdirectory(render)
   add_subdirectory(image)
 endif()
 

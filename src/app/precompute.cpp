@@ -12,15 +12,6 @@
 
 namespace isd::app {
 
-int chooseDegree(const std::vector<double>& band_energy, double total, double tolerance, int cap) {
-  double kept = 0.0;
-  for (int l = 0; l < static_cast<int>(band_energy.size()) && l <= cap; ++l) {
-    kept += band_energy[l];
-    if (l >= 1 && total - kept <= tolerance * total) return l;
-  }
-  return cap;
-}
-
 Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings) {
   Precomputed result;
   const uint64_t key = render::envmapKey(inputs.envmap);
@@ -29,7 +20,7 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
     render::CacheReport report;
     const render::EnvSpectrum spectrum =
         render::cachedSpectrum(inputs.envmap, key, render::kMaxIsdDegree, &report);
-    result.lmax = chooseDegree(spectrum.band_energy, spectrum.total_energy, options.lmax_tolerance,
+    result.lmax = sh::smallestDegreeWithin(spectrum.band_energy, spectrum.total_energy, options.lmax_tolerance,
                                options.lmax_auto_cap);
     double kept = 0.0;
     for (int l = 0; l <= result.lmax; ++l) kept += spectrum.band_energy[l];

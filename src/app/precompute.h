@@ -32,11 +32,6 @@ struct Precomputed {
   double ms = 0;                     // every step's time
 };
 
-// The smallest L in [1, cap] whose dropped energy (total_energy minus bands 0..L, of the
-// tonemapped envmap: render/derived_cache.h says why) is at most `tolerance` of the total (cap
-// when none is).
-int chooseDegree(const std::vector<double>& band_energy, double total_energy, double tolerance, int cap);
-
 // Fills settings.cubemap / isd / adaptive_paths / isd_buckets as the method needs (none of them
 // for a scene without mirrors) and returns E_L.
 Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings);

@@ -56,4 +56,13 @@ ShCoefficientsRGB truncateCoefficients(const ShCoefficientsRGB& coefficients, in
   return out;
 }
 
+int smallestDegreeWithin(const std::vector<double>& band_energy, double total_energy, double tolerance, int cap) {
+  double kept = 0.0;
+  for (int l = 0; l < static_cast<int>(band_energy.size()) && l <= cap; ++l) {
+    kept += band_energy[l];
+    if (l >= 1 && total_energy - kept <= tolerance * total_energy) return l;
+  }
+  return cap;
+}
+
 }  // namespace isd::sh

@@ -32,6 +32,10 @@ std::array<double, 3> evaluateExpansion(const ShCoefficientsRGB& coefficients, V
 // The first bands up to `degree` (<= lmax): E_L with every band above `degree` dropped.
 ShCoefficientsRGB truncateCoefficients(const ShCoefficientsRGB& coefficients, int degree);
 
+// The smallest L in [1, cap] whose dropped energy, total_energy minus band_energy[0..L], is at
+// most `tolerance` of total_energy (cap when none is): --lmax auto.
+int smallestDegreeWithin(const std::vector<double>& band_energy, double total_energy, double tolerance, int cap);
+
 // Throws isd::Error(kBadEnvmap) naming `what` if the count does not match lmax or a value is
 // not finite.
 void validateCoefficients(const ShCoefficientsRGB& coefficients, const char* what);
