@@ -42,8 +42,10 @@ METHODS = [("none", ["--method", "none"], 5),
            ("ssaa2", ["--method", "ssaa", "--ssaa", "2"], 5),
            ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 3), ("ssaa8", ["--method", "ssaa", "--ssaa", "8"], 1),
            ("isd15+fxaa12", ["--method", "isd+fxaa", "--lmax", "15"], 5),
+           ("isd15-plain", ["--method", "isd", "--lmax", "15", "--adaptive", "off"], 5),
+           ("isd15-bands", ["--method", "isd", "--lmax", "15", "--adaptive", "bands"], 5),
            ("isd15", ["--method", "isd", "--lmax", "15"], 5)]
-QUICK_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15"]
+QUICK_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15-plain", "isd15"]
 REFERENCE = ("ssaa16", ["--method", "ssaa", "--ssaa", "16"], 1)
 CONVERGENCE = ("ssaa32", ["--method", "ssaa", "--ssaa", "32"], 1)
 
@@ -105,7 +107,7 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
            ["--aov", os.path.join(OUT, prefix + "aov")])
     mask_exr = os.path.join(OUT, prefix + "aov", "interior_mirror.exr")
     mask = mpimg.imread(os.path.join(OUT, prefix + "aov", "interior_mirror.png"))[..., 0] > 0.5
-    rows, paths = [], ""
+    rows, paths = [], {}
     ladder = [m for m in methods if env_mode == "sh" or not m[0].startswith("isd")]
     if convergence:
         ladder = ladder + [CONVERGENCE]
@@ -114,8 +116,9 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
         m = metrics(ref_exr, exr, mask_exr)
         flip_all, flip_mask, error_map = flip(ref_png, png, mask)
         rows.append(dict(method=label, ms=ms, flip=flip_all, flip_mask=flip_mask, **m))
+        if label.startswith("isd15"):
+            paths[label] = re.search(r"ISD paths: (.*)", text).group(1)
         if label == "isd15":
-            paths = re.search(r"ISD paths: (.*)", text).group(1)
             if error_map is not None:
                 mpimg.imsave(os.path.join(DOCS, "images", f"{prefix}isd_flip_error.png"), error_map, cmap="magma",
                              vmin=0, vmax=1)
@@ -155,7 +158,7 @@ def plot(results, quick):
     plt.close(fig)
 
 
-TEMPORAL_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15", "isd15+fxaa12"]
+TEMPORAL_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15-plain", "isd15", "isd15+fxaa12"]
 
 
 def temporal_stability(frames, step_degrees, width, height, render_frames=True):
@@ -204,6 +207,12 @@ def smoke_checks(results):
             failures.append(f"{result['env_mode']}: SSAA error does not fall along the ladder: {ladder}")
         if "isd15" in by_method and not by_method["isd15"]["rmse_linear_mask"] < by_method["none"]["rmse_linear_mask"]:
             failures.append(f"{result['env_mode']}: ISD's interior error is not below the plain lookup's")
+        if "isd15-plain" in by_method and "isd15" in by_method:
+            plain, adaptive = by_method["isd15-plain"], by_method["isd15"]
+            if not adaptive["rmse_linear_mask"] <= 1.05 * plain["rmse_linear_mask"]:
+                failures.append(f"{result['env_mode']}: adaptive ISD's interior RMSE is more than 5% above plain ISD's")
+            if not adaptive["ms"] < plain["ms"]:
+                failures.append(f"{result['env_mode']}: adaptive ISD is not faster than plain ISD")
     for failure in failures:
         print("FAILED: " + failure)
     print("benchmark smoke checks: " + ("failed" if failures else "passed"))
@@ -242,6 +251,10 @@ def main():
                           f"{row['rmse_linear_mask']:.6g},{row['psnr_tonemapped']:.4g},{row['psnr_tonemapped_mask']:.4g},"
                           f"{row['flip']:.5g},{row['flip_mask']:.5g}\n")
     plot(results, args.quick)
+    precompute = None if args.quick or args.out_dir else precomputation_cold_warm(width, height)
+    if precompute:
+        with open(os.path.join(OUT, "precompute.json"), "w") as out:
+            json.dump(precompute, out, indent=1)
     temporal = None if args.quick or args.out_dir else temporal_stability(16, 0.5, 320, 240)
     if temporal:
         with open(os.path.join(OUT, "temporal.json"), "w") as out:
@@ -249,7 +262,7 @@ def main():
     if args.quick or args.out_dir:
         print(open(os.path.join(OUT, "results.csv")).read())
         return smoke_checks(results) if args.quick else 0
-    write_report(results, results[0]["device"], width, height, temporal)
+    write_report(results, results[0]["device"], width, height, temporal, precompute)
     return 0
 
 
@@ -273,7 +286,23 @@ def crops(prefix, labels, width, height):
     mpimg.imsave(os.path.join(DOCS, "images", prefix + "reference.png"), images[labels[-1]])
 
 
-def write_report(results, device, width, height, temporal=None):
+def precomputation_cold_warm(width, height):
+    """The one-off work of adaptive ISD on the default scene with an empty cache, then again warm."""
+    import tempfile
+    runs = {}
+    with tempfile.TemporaryDirectory() as cache:
+        for label in ("cold", "warm"):
+            print(f"precomputation, {label} cache", flush=True)
+            text = subprocess.run([ISD, "render", "--method", "isd", "--width", str(width), "--height", str(height),
+                                   "--out", os.path.join(OUT, "precompute.exr")], check=True, capture_output=True,
+                                  text=True, env=dict(os.environ, ISD_CACHE_DIR=cache)).stdout
+            runs[label] = dict(precompute_ms=float(re.search(r"precomputation: ([0-9.]+) ms", text).group(1)),
+                               gpu_setup_ms=float(re.search(r"GPU setup ([0-9.]+) ms", text).group(1)),
+                               log=[line for line in text.splitlines() if line.startswith(("E_L", "ISD", "adaptive ISD ("))])
+    return runs
+
+
+def write_report(results, device, width, height, temporal=None, precompute=None):
     lines = ["# Results: run time against error", "",
              f"Generated by `bench/benchmark.py` on {datetime.date.today()} at {width}x{height}, device "
              f"**{device}** (a CPU Vulkan driver on a shared 2-core machine: absolute times are CPU times; "
@@ -289,8 +318,10 @@ def write_report(results, device, width, height, temporal=None):
     for result in results:
         ref = result["reference_ms"]
         lines += [f"## {result['name']}, `--env-mode {result['env_mode']}`", "",
-                  f"SSAA 16x16 reference: {ref:.0f} ms. Interior mirror pixels: {result['mask_pixels']}."
-                  + (f" ISD paths: {result['paths']}." if result["paths"] else ""), "",
+                  f"SSAA 16x16 reference: {ref:.0f} ms. Interior mirror pixels: {result['mask_pixels']}.", ""]
+        for label, text in sorted(result["paths"].items()):
+            lines += [f"- {label}: {text}"]
+        lines += ["",
                   "| method | frame ms | / SSAA16 time | RMSE all | RMSE mirror | PSNR all dB | PSNR mirror dB | FLIP all | FLIP mirror |",
                   "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for row in result["rows"]:
@@ -314,6 +345,15 @@ def write_report(results, device, width, height, temporal=None):
         for label, value in temporal.items():
             lines.append(f"| {label} | {value['mean_change']:.5f} | {value['ratio']:.2f} | {value['temporal_error']:.5f} |")
         lines.append("")
+    if precompute:
+        cold, warm = precompute["cold"], precompute["warm"]
+        lines += ["## One-off precomputation and its caches", "",
+                  f"Adaptive ISD (L = 15) on the default scene, first with an empty cache, then again: precomputation "
+                  f"{cold['precompute_ms']:.0f} ms cold, {warm['precompute_ms']:.0f} ms warm "
+                  f"({100 * warm['precompute_ms'] / cold['precompute_ms']:.1f}%). Pipeline creation (GPU setup: LLVM "
+                  f"compiles every pipeline on lavapipe, which keeps no pipeline cache of its own across runs) is apart: "
+                  f"{cold['gpu_setup_ms']:.0f} ms cold, {warm['gpu_setup_ms']:.0f} ms warm. Warm log:", "", "```"]
+        lines += warm["log"] + ["```", ""]
     lines += open(os.path.join(DOCS, "results_notes.md")).read().splitlines()
     with open(os.path.join(DOCS, "results.md"), "w") as out:
         out.write("\n".join(lines) + "\n")
