@@ -154,6 +154,11 @@ ISD_CONST(int, kBindingCubeAlbedo, 3);
 ISD_CONST(int, kBindingCubeMap, 4);
 ISD_CONST(int, kBindingCubeOutput, 5);
 
+// Residual pass (the full-frequency hybrid's high frequencies) push constants.
+ISD_STRUCT(ResidualPush) {
+  vec4 cube;  // x = angle of one level-0 texel at a face centre, (pi / 2) / size (radians)
+};
+
 // Tonemap and FXAA passes (set 0).
 ISD_CONST(int, kBindingTonemapInput, 0);   // linear HDR, storage image
 ISD_CONST(int, kBindingTonemapOutput, 1);  // display-encoded rgb, a = luma of the display rgb

@@ -45,7 +45,8 @@ constexpr const char* kRenderHelp =
     "  --method fxaa|isd+fxaa|ssaa+fxaa  FXAA 3.11 (quality path) after the tonemap, alone or after a method\n"
     "  --fxaa-preset 12|39          FXAA preset (default 12; 39 is extreme quality)\n"
     "  --env-mode sh|full           sh: every method sees the windowed band-limited E_L (default);\n"
-    "                               full: the original envmap, bilinear (none and ssaa only)\n"
+    "                               full: the original envmap, bilinear; for isd the hybrid: ISD on E_L plus\n"
+    "                               the residual E - E_L filtered by the same footprint (cube map, textureGrad)\n"
     "  --lmax L|auto                SH degree of E_L (1..40, default 15); auto: the smallest L (<= 30)\n"
     "                               dropping at most --lmax-tolerance of the tonemapped envmap's energy (default 0.05)\n"
     "  --window hann|lanczos|none   window applied to the SH coefficients (default hann)\n"
@@ -152,8 +153,6 @@ int runRender(const Words& words) {
   const std::string env_mode = args.getString("env-mode", "sh");
   if (env_mode != "sh" && env_mode != "full")
     throw Error(ExitCode::kUsage, "--env-mode must be 'sh' or 'full' (got '" + env_mode + "')");
-  if (env_mode == "full" && request.method == render::Method::kIsd)
-    throw Error(ExitCode::kUsage, "--method isd integrates the SH envmap: use --env-mode sh");
   PrecomputeOptions precompute_options;
   precompute_options.method = request.method;
   precompute_options.env_full = env_mode == "full";
@@ -265,8 +264,10 @@ int runRender(const Words& words) {
   if (request.method == render::Method::kSsaa)
     std::printf(" (%d samples)\n", request.ssaa * request.ssaa);
   else
-    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f, FXAA %.1f ms)\n", median.gbuffer_ms,
-                median.shade_ms, median.curvature_ms, median.isd_ms, median.fxaa_ms);
+    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
+                median.shade_ms, median.curvature_ms, median.isd_ms,
+                settings.residual_cube ? (" incl. residual " + std::to_string(median.residual_ms).substr(0, 5)).c_str() : "",
+                median.fxaa_ms);
   if (settings.isd && !settings.adaptive_paths)
     std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",
                 median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);

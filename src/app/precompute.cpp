@@ -36,7 +36,8 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
     throw Error(ExitCode::kUsage, "--isd-variant generated goes up to --lmax " +
                                       std::to_string(render::kMaxGeneratedDegree) + " (see --help)");
 
-  if (!options.env_full) {
+  // ISD always integrates E_L; with --env-mode full it is the hybrid's low-frequency part.
+  if (!options.env_full || options.method == render::Method::kIsd) {
     render::CacheReport report;
     result.band_limited = render::cachedBandLimitedEnv(inputs.envmap, key, result.lmax, options.window, &report);
     std::printf("E_L (lmax %d, window %s): %s in %.1f ms\n", result.lmax, sh::windowName(options.window),
@@ -46,12 +47,17 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
   const bool filtered = options.method == render::Method::kIsd || options.method == render::Method::kCubemap;
   if (!filtered || !render::sceneHasMirrors(inputs.scene, settings.mirror_mode)) return result;
 
-  if (options.method == render::Method::kCubemap) {
-    // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
-    // §7); the full map keeps its own resolution (a quarter of its width per face edge).
+  // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
+  // §7); the full map keeps its own resolution (a quarter of its width per face edge).
+  auto cubeSize = [&](bool full) {
     int size = 1;
-    const int wanted = options.env_full ? std::max(64, inputs.envmap.width / 4) : std::max(64, 4 * (result.lmax + 1));
+    const int wanted = full ? std::max(64, inputs.envmap.width / 4) : std::max(64, 4 * (result.lmax + 1));
     while (size < wanted) size *= 2;
+    return size;
+  };
+  const std::string band_key = "sh" + std::to_string(result.lmax) + sh::windowName(options.window);
+  if (options.method == render::Method::kCubemap) {
+    const int size = cubeSize(options.env_full);
     render::CacheReport report;
     const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
     if (options.env_full)
@@ -59,7 +65,7 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
         return render::sampleEquirectBilinear(inputs.envmap, d);
       }, &report);
     else
-      settings.cubemap = render::cachedCube(key, "sh" + std::to_string(result.lmax) + sh::windowName(options.window), size,
+      settings.cubemap = render::cachedCube(key, band_key, size,
                                             [&](glm::vec3 d) { return render::evaluateShAt(coefficients, d); }, &report);
     std::printf("cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size, settings.cubemap->levels.size(),
                 report.text.c_str(), report.ms);
@@ -72,6 +78,17 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
   settings.isd = render::makeIsdSetup(result.lmax, result.band_limited.coefficients, variant, &table_timing);
   std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
   result.ms += table_timing.ms;
+  if (options.env_full) {
+    const int size = cubeSize(true);
+    render::CacheReport report;
+    const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
+    settings.residual_cube = render::cachedCube(key, "residual_" + band_key, size, [&](glm::vec3 d) {
+      return render::sampleEquirectBilinear(inputs.envmap, d) - render::evaluateShAt(coefficients, d);
+    }, &report);
+    std::printf("residual E - E_L cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size,
+                settings.residual_cube->levels.size(), report.text.c_str(), report.ms);
+    result.ms += report.ms;
+  }
   if (options.adaptive != "off") {
     render::AdaptiveIsdTiming adaptive_timing;
     sh::AdaptivePathParams params = options.adaptive_params;

@@ -52,6 +52,9 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
     curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height, *lists_, paths);
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
+  if (settings.isd && settings.residual_cube)
+    residual_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.residual_cube,
+                                             CubemapPass::Mode::kResidual);
 }
 
 void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {
@@ -199,6 +202,10 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
             local.isd_paths.clamped_top += counts.clamped_top;
           }
         }
+      }
+      if (request.method == Method::kIsd && residual_) {
+        local.residual_ms = filter([&](VkCommandBuffer cmd) { residual_->record(cmd); });
+        local.isd_ms += local.residual_ms;
       }
       const auto counts = lists_->counts();
       local.mirror_pixels = counts[shared::kMirrorList];

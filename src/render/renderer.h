@@ -49,6 +49,9 @@ struct RenderSettings {
   std::optional<sh::AdaptivePathTable> adaptive_paths;
   std::vector<std::optional<IsdSetup>> isd_buckets;
   std::optional<CubeFaces> cubemap;  // set to enable Method::kCubemap (curvature + cube-map passes)
+  // Full-frequency hybrid: with `isd`, the residual E - E_L baked into a cube map, filtered by the
+  // same footprint (textureGrad on the analytic dr) and added to ISD's result.
+  std::optional<CubeFaces> residual_cube;
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   float exposure = 1.0f;        // the display transform FXAA runs after
 };
@@ -65,7 +68,8 @@ struct FrameTimings {
   double gbuffer_ms = 0;    // each pass its own fence-timed submission (none, isd)
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
-  double isd_ms = 0;        // isd (or the cube-map pass for cubemap)
+  double isd_ms = 0;        // isd (or the cube-map pass for cubemap); includes residual_ms
+  double residual_ms = 0;   // isd with a residual cube: the residual lookup
   double fxaa_ms = 0;       // tonemap + FXAA
   double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
@@ -133,6 +137,7 @@ class Renderer {
   };
   std::vector<PathPass> path_passes_;  // adaptive ISD, one per path the table uses
   std::unique_ptr<CubemapPass> cubemap_;
+  std::unique_ptr<CubemapPass> residual_;  // full-frequency hybrid
   std::unique_ptr<FxaaPass> fxaa_;
 };
 
