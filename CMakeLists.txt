@@ -13,9 +13,20 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ISD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz), clang only: everything is built with coverage instrumentation and
+# ASan + UBSan, the fuzz_* binaries link libFuzzer's main. Use a separate build folder (build-fuzz).
+option(ISD_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+if(ISD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISD_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ISD_SANITIZE ON)
+endif()
 if(ISD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # UB is made fatal (no recovery) so a test or a fuzz target fails on it instead of printing on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 # Vulkan structs are value-initialised from their sType alone (`VkFoo info{VK_STRUCTURE_TYPE_FOO}`).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)

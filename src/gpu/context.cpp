@@ -1,4 +1,5 @@
 #include "gpu/context.h"
+#include "gpu/memory_budget.h"
 
 #include <chrono>
 #include <cstdio>
@@ -227,9 +228,15 @@ DeviceHandle<VkDeviceMemory> Context::allocateMemory(const VkMemoryRequirements&
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = requirements.size;
   alloc.memoryTypeIndex = type;
+  checkDeviceMemoryFits(*this, requirements.size, what);
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
-  return DeviceHandle<VkDeviceMemory>(device_, memory, vkFreeMemory);
+  const VkResult result = vkAllocateMemory(device_, &alloc, nullptr, &memory);
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw Error(ExitCode::kDeviceLimit, std::string("the device is out of memory allocating ") +
+                                            formatMiB(requirements.size) + " for " + what);
+  VK_CHECK(result);
+  recordDeviceAllocation(memory, requirements.size);
+  return DeviceHandle<VkDeviceMemory>(device_, memory, trackedFreeMemory);
 }
 
 double Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {

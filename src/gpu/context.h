@@ -38,6 +38,7 @@ class Context {
   bool isCpuDevice() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   std::string deviceName() const { return properties_.deviceName; }
   bool validationEnabled() const { return validation_enabled_; }
+  const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memory_properties_; }
 
   // A memory type index with all `required` flags, preferring one that also has `preferred`.
   // Returns UINT32_MAX when none has the required flags.
@@ -45,7 +46,8 @@ class Context {
                           VkMemoryPropertyFlags preferred = 0) const;
 
   // Allocates memory for `requirements` from a type with `required` flags (preferring `preferred`);
-  // throws isd::Error(kDeviceLimit) naming `what` when the device has no such type.
+  // throws isd::Error(kDeviceLimit) naming `what` when the device has no such type, when the
+  // request does not fit the memory budget (gpu/memory_budget.h) or the driver is out of memory.
   DeviceHandle<VkDeviceMemory> allocateMemory(const VkMemoryRequirements& requirements, VkMemoryPropertyFlags required,
                                               VkMemoryPropertyFlags preferred, const char* what) const;
 

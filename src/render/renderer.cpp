@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/memory_estimate.h"
 
 namespace isd::render {
 
@@ -29,6 +30,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
                    const RenderSettings& settings)
     : context_(context), settings_(settings) {
   checkResolution(context, settings.width, settings.height);
+  checkRendererFitsDevice(context, scene, envmap, settings);  // before any allocation
   const uint32_t width = static_cast<uint32_t>(settings.width);
   const uint32_t height = static_cast<uint32_t>(settings.height);
   scene_ = uploadScene(context, scene);
