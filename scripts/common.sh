@@ -8,7 +8,7 @@ ISD_PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libopenexr-dev libstb-dev libgtest-dev
   python3 python3-numpy python3-matplotlib
-  clang
+  clang libclang-rt-14-dev
 )
 
 isd_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

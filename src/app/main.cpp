@@ -16,6 +16,7 @@ constexpr const char* kUsage =
     "  stress        numerical-stability report of the ISD math core\n"
     "  make-assets   write the built-in default scene (.glb) and envmap (.exr)\n"
     "  metrics       error of an image against a reference (RMSE, PSNR), as JSON\n"
+    "  soak          many frames in one process; fails if memory grows (docs/robustness.md)\n"
     "run `isd <command> --help` for the options of one command\n";
 
 struct Command {
@@ -29,6 +30,7 @@ constexpr Command kCommands[] = {
     {"stress", isd::app::runStress},
     {"make-assets", isd::app::runMakeAssets},
     {"metrics", isd::app::runMetrics},
+    {"soak", isd::app::runSoak},
 };
 
 }  // namespace

@@ -46,6 +46,7 @@ class ByteReader {
     return bytes_.size() - position_ >= 4 && bytes_[position_] == a && bytes_[position_ + 1] == b;
   }
   uint8_t peek(size_t offset) const { return bytes_[position_ + offset]; }
+  size_t remaining() const { return bytes_.size() - position_; }
 
  private:
   std::span<const uint8_t> bytes_;
@@ -146,6 +147,16 @@ ImageRGB decodeRadiance(std::span<const uint8_t> bytes, const std::string& sourc
   readHeader(reader, source);
   const Resolution resolution = parseResolution(reader.line(), source);
   checkEnvmapSize(resolution.width, resolution.height, source);
+  // The smallest encoding of a row is all runs (4 marker bytes + 2 bytes per 127 texels per
+  // component) or flat (4 bytes a texel), so a file shorter than that for every row is truncated:
+  // refused before the image is allocated, so a 40-byte file cannot make us allocate 1.5 GiB.
+  const uint64_t flat_row = 4 * static_cast<uint64_t>(resolution.width);
+  const bool rle_possible = resolution.width >= 8 && resolution.width < 32768;
+  const uint64_t rle_row = 4 + 4 * 2 * ((static_cast<uint64_t>(resolution.width) + 126) / 127);
+  const uint64_t min_row = rle_possible ? std::min(flat_row, rle_row) : flat_row;
+  if (reader.remaining() / min_row < static_cast<uint64_t>(resolution.height))
+    badHdr(source, "the pixel data is truncated (" + std::to_string(reader.remaining()) + " bytes for " +
+                       std::to_string(resolution.width) + " x " + std::to_string(resolution.height) + " texels)");
 
   ImageRGB image(static_cast<int>(resolution.width), static_cast<int>(resolution.height));
   std::vector<uint8_t> rgbe(static_cast<size_t>(image.width) * 4);

@@ -1,5 +1,8 @@
 # Render passes, one per file, on top of the thin Vulkan layer.
 add_library(isd_render STATIC camera_setup.cpp compute_pass.cpp curvature_pass.cpp gpu_scene.cpp envmap_texture.cpp gbuffer_pass.cpp shade_pass.cpp
-            renderer.cpp irradiance.cpp isd_pass.cpp isd_shader_source.cpp isd_table.cpp band_limited_env.cpp memory_estimate.cpp fxaa_pass.cpp cubemap_pass.cpp envmap_sampling.cpp)
+            renderer.cpp irradiance.cpp isd_pass.cpp isd_shader_source.cpp isd_table.cpp band_limited_env.cpp fxaa_pass.cpp cubemap_pass.cpp envmap_sampling.cpp)
 target_link_libraries(isd_render PUBLIC isd_gpu isd_scene isd_sh isd_shaders isd_core)
 target_include_directories(isd_render PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# Robustness (docs/robustness.md): the up-front device-memory estimate and the sealed SPIR-V cache.
+target_sources(isd_render PRIVATE memory_estimate.cpp spirv_cache.cpp)
+target_link_libraries(isd_render PUBLIC isd_io)

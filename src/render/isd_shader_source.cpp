@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "gpu/glsl_compiler.h"
+#include "render/spirv_cache.h"
 #include "shaders/embedded_sources.h"
 
 namespace isd::render {
@@ -24,13 +24,6 @@ std::string literal(double value) {
 
 std::string vec3Literal(const std::array<double, 3>& v) {
   return "vec3(" + literal(v[0]) + ", " + literal(v[1]) + ", " + literal(v[2]) + ")";
-}
-
-std::string readFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
@@ -115,33 +108,18 @@ GeneratedShader generatedIsdShader(const sh::ShCoefficientsRGB& env, const std::
   if (!cache_dir.empty()) {
     cache_file = cache_dir / ("isd_L" + std::to_string(env.lmax) + "_" + key + ".spv");
     if (std::filesystem::exists(cache_file)) {
-      std::string bytes = readFile(cache_file);
-      if (bytes.size() >= 20 && bytes.size() % 4 == 0) {
-        shader.spirv.resize(bytes.size() / 4);
-        std::memcpy(shader.spirv.data(), bytes.data(), bytes.size());
-        if (shader.spirv[0] == 0x07230203u) {
-          shader.from_cache = true;
-          return shader;
-        }
+      if (auto cached = readSpirvCache(cache_file, fnv1a64(key_text))) {
+        shader.spirv = std::move(*cached);
+        shader.from_cache = true;
+        return shader;
       }
-      std::fprintf(stderr, "warning: ignoring corrupt shader cache %s\n", cache_file.c_str());
+      std::fprintf(stderr, "warning: shader cache %s is corrupt or stale; rebuilding it\n", cache_file.c_str());
     }
   }
   shader.spirv = gpu::compileComputeShader(source, includes, "isd.comp (generated, L=" + std::to_string(env.lmax) + ")");
   shader.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (!cache_file.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(cache_dir, error);
-    std::filesystem::path temporary = cache_file;
-    temporary += ".tmp";
-    {
-      std::ofstream out(temporary, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(shader.spirv.data()), shader.spirv.size() * 4);
-      if (!out) error = std::make_error_code(std::errc::io_error);
-    }
-    if (!error) std::filesystem::rename(temporary, cache_file, error);
-    if (error) std::fprintf(stderr, "warning: could not write shader cache %s\n", cache_file.c_str());
-  }
+  if (!cache_file.empty() && !writeSpirvCache(cache_file, fnv1a64(key_text), shader.spirv))
+    std::fprintf(stderr, "warning: could not write shader cache %s\n", cache_file.c_str());
   return shader;
 }
 

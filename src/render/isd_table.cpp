@@ -6,28 +6,39 @@
 #include <iterator>
 
 #include "core/cache_dir.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/file_bytes.h"
 #include "sh/decomposition_table.h"
 
 namespace isd::render {
 namespace {
 
+// A table at L = 40 is ~55 MB; anything much bigger in the cache folder is not one of ours.
+constexpr uint64_t kMaxTableCacheBytes = 256ull << 20;
+
 std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    return io::readFileBytes(path, kMaxTableCacheBytes, ExitCode::kFileAccess);
+  } catch (const Error&) {
+    return {};  // unreadable or oversized: treated as corrupt, rebuilt
+  }
 }
 
+// A unique temporary per process and call (io::writeFileAtomically): concurrent processes
+// building the same table (ctest -j) must not write into one shared ".tmp" file.
 bool writeBytesAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
-  std::error_code error;
-  std::filesystem::create_directories(path.parent_path(), error);
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) return false;
+  try {
+    io::writeFileAtomically(path, [&](const std::filesystem::path& temp_path) {
+      std::ofstream out(temp_path, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      out.close();
+      if (!out) throw Error(ExitCode::kFileAccess, "cannot write " + temp_path.string());
+    });
+    return true;
+  } catch (const Error&) {
+    return false;
   }
-  std::filesystem::rename(temporary, path, error);
-  return !error;
 }
 
 }  // namespace
