@@ -71,6 +71,16 @@ Context::~Context() {
     if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }
+  // Messages no checkValidation() saw (from resource destruction, or objects still alive at
+  // vkDestroyDevice) would otherwise pass unnoticed; a destructor cannot throw, so with
+  // ISD_VALIDATION_FATAL the process ends with the validation exit code instead.
+  const size_t unchecked = validation_messages_.load() - checked_messages_.load();
+  if (unchecked > 0 && envFlag("ISD_VALIDATION_FATAL")) {
+    std::fprintf(stderr, "isd: %zu Vulkan validation message(s) after the last check (teardown)\n", unchecked);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(static_cast<int>(ExitCode::kValidation));
+  }
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -285,6 +295,7 @@ void Context::reportValidationMessage(const char* message) {
 
 void Context::checkValidation(const char* stage) const {
   size_t count = validation_messages_.load();
+  checked_messages_.store(count);
   if (count > 0 && envFlag("ISD_VALIDATION_FATAL"))
     throw Error(ExitCode::kValidation, std::to_string(count) + " Vulkan validation message(s) during " + stage);
 }

@@ -81,6 +81,7 @@ class Context {
   bool validation_enabled_ = false;
   bool quiet_ = false;
   std::atomic<size_t> validation_messages_{0};
+  mutable std::atomic<size_t> checked_messages_{0};  // the count the last checkValidation() saw
 };
 
 }  // namespace isd::gpu
