@@ -5,6 +5,7 @@ add_library(isd_io STATIC
   atomic_file.cpp
   envmap_io.cpp
   exr_codec.cpp
+  exr_header_check.cpp
   file_bytes.cpp
   image_write.cpp
   radiance_codec.cpp

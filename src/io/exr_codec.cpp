@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 #include "io/envmap_io.h"
+#include "io/exr_header_check.h"
 
 namespace isd::io {
 namespace {
@@ -66,6 +67,10 @@ ImageRGB decodeValidatedExr(std::span<const uint8_t> bytes, const std::string& s
   const int64_t width = int64_t{window.max.x} - window.min.x + 1;
   const int64_t height = int64_t{window.max.y} - window.min.y + 1;
   checkEnvmapSize(width, height, source);
+  // OpenEXR knows from the chunk offset table whether every chunk is present; checking it before
+  // the image is allocated stops a short (truncated or forged) file from claiming a size it does
+  // not hold and making us allocate up to the 1.5 GiB limit for nothing (found by fuzz_exr).
+  if (!file.isComplete()) badExr(source, "the file is incomplete (truncated)");
 
   const Imf::ChannelList& channels = file.header().channels();
   const char* const rgb_names[3] = {"R", "G", "B"};
@@ -109,6 +114,7 @@ bool hasExrMagic(std::span<const uint8_t> bytes) {
 ImageRGB decodeExr(std::span<const uint8_t> bytes, const std::string& source) {
   if (!hasExrMagic(bytes)) badExr(source, "it does not start with the OpenEXR magic number");
   limitOpenExrSizes();
+  checkExrHeaderFits(bytes, source);
   try {
     return decodeValidatedExr(bytes, source);
   } catch (const Error&) {
