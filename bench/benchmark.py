@@ -23,6 +23,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg
 import matplotlib.pyplot as plt
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from atomic_write import atomic_imsave, atomic_open, atomic_savefig  # noqa: E402  (bench/atomic_write.py)
 try:
     import flip_evaluator
 except ImportError:  # CI's smoke run without the PyPI package: FLIP columns are left empty
@@ -117,7 +120,7 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
         if label == "isd15":
             paths = re.search(r"ISD paths: (.*)", text).group(1)
             if error_map is not None:
-                mpimg.imsave(os.path.join(DOCS, "images", f"{prefix}isd_flip_error.png"), error_map, cmap="magma",
+                atomic_imsave(os.path.join(DOCS, "images", f"{prefix}isd_flip_error.png"), error_map, cmap="magma",
                              vmin=0, vmax=1)
     labels = [label for label, _, _ in ladder if label != CONVERGENCE[0]] + [REFERENCE[0]]
     crops(prefix, labels, width, height)
@@ -151,7 +154,7 @@ def plot(results, quick):
         ax.set_title(f"{result['name']} ({result['env_mode']})", fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "images", "time_vs_error" + ("_quick" if quick else "") + ".png"), dpi=80)
+    atomic_savefig(fig, os.path.join(DOCS, "images", "time_vs_error" + ("_quick" if quick else "") + ".png"), dpi=80)
     plt.close(fig)
 
 
@@ -232,9 +235,9 @@ def main():
         for index, (name, scene_args, is_default) in enumerate(scenes(args.quick or args.default_only)):
             convergence = is_default and env_mode == "sh" and not (args.quick or args.default_only)
             results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence))
-    with open(os.path.join(OUT, "results.json"), "w") as out:
+    with atomic_open(os.path.join(OUT, "results.json")) as out:
         json.dump(dict(width=width, height=height, results=results), out, indent=1)
-    with open(os.path.join(OUT, "results.csv"), "w") as out:
+    with atomic_open(os.path.join(OUT, "results.csv")) as out:
         out.write("scene,env_mode,method,frame_ms,rmse_all,rmse_mirror,psnr_all,psnr_mirror,flip_all,flip_mirror\n")
         for r in results:
             for row in r["rows"]:
@@ -244,7 +247,7 @@ def main():
     plot(results, args.quick)
     temporal = None if args.quick or args.out_dir else temporal_stability(16, 0.5, 320, 240)
     if temporal:
-        with open(os.path.join(OUT, "temporal.json"), "w") as out:
+        with atomic_open(os.path.join(OUT, "temporal.json")) as out:
             json.dump(temporal, out, indent=1)
     if args.quick or args.out_dir:
         print(open(os.path.join(OUT, "results.csv")).read())
@@ -268,9 +271,9 @@ def crops(prefix, labels, width, height):
             if r == 0:
                 ax.set_title(label, fontsize=9)
     fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "images", prefix + "crops.png"), dpi=80)
+    atomic_savefig(fig, os.path.join(DOCS, "images", prefix + "crops.png"), dpi=80)
     plt.close(fig)
-    mpimg.imsave(os.path.join(DOCS, "images", prefix + "reference.png"), images[labels[-1]])
+    atomic_imsave(os.path.join(DOCS, "images", prefix + "reference.png"), images[labels[-1]])
 
 
 def write_report(results, device, width, height, temporal=None):
@@ -315,7 +318,7 @@ def write_report(results, device, width, height, temporal=None):
             lines.append(f"| {label} | {value['mean_change']:.5f} | {value['ratio']:.2f} | {value['temporal_error']:.5f} |")
         lines.append("")
     lines += open(os.path.join(DOCS, "results_notes.md")).read().splitlines()
-    with open(os.path.join(DOCS, "results.md"), "w") as out:
+    with atomic_open(os.path.join(DOCS, "results.md")) as out:
         out.write("\n".join(lines) + "\n")
     print("wrote docs/results.md, out/bench/results.json and results.csv")
 
