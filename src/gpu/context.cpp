@@ -1,4 +1,5 @@
 #include "gpu/context.h"
+#include "gpu/memory_budget.h"
 
 #include <chrono>
 #include <cstdio>
@@ -69,6 +70,16 @@ Context::~Context() {
     vkDeviceWaitIdle(device_);
     if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
     vkDestroyDevice(device_, nullptr);
+  }
+  // Messages no checkValidation() saw (from resource destruction, or objects still alive at
+  // vkDestroyDevice) would otherwise pass unnoticed; a destructor cannot throw, so with
+  // ISD_VALIDATION_FATAL the process ends with the validation exit code instead.
+  const size_t unchecked = validation_messages_.load() - checked_messages_.load();
+  if (unchecked > 0 && envFlag("ISD_VALIDATION_FATAL")) {
+    std::fprintf(stderr, "isd: %zu Vulkan validation message(s) after the last check (teardown)\n", unchecked);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(static_cast<int>(ExitCode::kValidation));
   }
   if (messenger_) {
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -227,9 +238,15 @@ DeviceHandle<VkDeviceMemory> Context::allocateMemory(const VkMemoryRequirements&
   VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   alloc.allocationSize = requirements.size;
   alloc.memoryTypeIndex = type;
+  checkDeviceMemoryFits(*this, requirements.size, what);
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory));
-  return DeviceHandle<VkDeviceMemory>(device_, memory, vkFreeMemory);
+  const VkResult result = vkAllocateMemory(device_, &alloc, nullptr, &memory);
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    throw Error(ExitCode::kDeviceLimit, std::string("the device is out of memory allocating ") +
+                                            formatMiB(requirements.size) + " for " + what);
+  VK_CHECK(result);
+  recordDeviceAllocation(memory, requirements.size);
+  return DeviceHandle<VkDeviceMemory>(device_, memory, trackedFreeMemory);
 }
 
 double Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
@@ -278,6 +295,7 @@ void Context::reportValidationMessage(const char* message) {
 
 void Context::checkValidation(const char* stage) const {
   size_t count = validation_messages_.load();
+  checked_messages_.store(count);
   if (count > 0 && envFlag("ISD_VALIDATION_FATAL"))
     throw Error(ExitCode::kValidation, std::to_string(count) + " Vulkan validation message(s) during " + stage);
 }
