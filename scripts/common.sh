@@ -8,6 +8,7 @@ ISD_PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libopenexr-dev libstb-dev libgtest-dev
   python3 python3-numpy python3-matplotlib
+  xvfb xauth
 )
 
 isd_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

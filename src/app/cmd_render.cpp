@@ -7,16 +7,15 @@
 #include <optional>
 
 #include "app/args.h"
-#include "render/band_limited_env.h"
 #include "app/commands.h"
 #include "render/isd_shader_source.h"
 #include "render/isd_table.h"
+#include "app/method_setup.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "io/image_write.h"
 #include "render/camera_setup.h"
-#include "render/envmap_sampling.h"
 #include "render/renderer.h"
 
 namespace isd::app {
@@ -188,35 +187,14 @@ int runRender(const Words& words) {
   settings.irradiance_sh = inputs.irradiance_sh;
   settings.fxaa = request.fxaa_preset != 0;
   settings.exposure = static_cast<float>(exposure);
-  const ImageRGB* shading_envmap = &inputs.envmap;
-  render::BandLimitedEnv band_limited;
-  if (env_mode == "sh") {
-    band_limited = render::makeBandLimitedEnv(inputs.envmap, lmax, window);
-    shading_envmap = &band_limited.image;
-    std::printf("E_L: lmax %d, window %s: projection %.1f ms, reconstruction %.1f ms\n", lmax,
-                sh::windowName(window), band_limited.project_ms, band_limited.reconstruct_ms);
-  }
-  if (request.method == render::Method::kCubemap) {
-    auto bake_start = std::chrono::steady_clock::now();
-    // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
-    // §7); the full map keeps its own resolution (a quarter of its width per face edge).
-    int size = 1;
-    const int wanted = env_mode == "sh" ? std::max(64, 4 * (lmax + 1)) : std::max(64, inputs.envmap.width / 4);
-    while (size < wanted) size *= 2;
-    if (env_mode == "sh")
-      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::evaluateShAt(band_limited.coefficients, d); });
-    else
-      settings.cubemap = render::bakeCube(size, [&](glm::vec3 d) { return render::sampleEquirectBilinear(inputs.envmap, d); });
-    std::printf("cube map: %d^2 per face, %zu mips, baked in %.1f ms\n", size, settings.cubemap->levels.size(),
-                msSince(bake_start));
-  }
-  if (request.method == render::Method::kIsd) {
-    render::IsdTableTiming table_timing;
-    settings.isd = render::makeIsdSetup(lmax, band_limited.coefficients,
-                                variant_name == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated,
-                                &table_timing);
-    std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
-  }
+  MethodChoices choices;
+  choices.lmax = lmax;
+  choices.window = window;
+  choices.band_limited = env_mode == "sh";
+  choices.isd_variant = variant_name;
+  choices.cubemap = request.method == render::Method::kCubemap;
+  choices.isd = request.method == render::Method::kIsd;
+  const PreparedMethods prepared = prepareMethods(inputs.envmap, choices, settings);
 
   gpu::ContextOptions options;
   options.device_substring = args.getString("device", "");
@@ -224,7 +202,7 @@ int runRender(const Words& words) {
   gpu::Context context(options);
   render::checkResolution(context, width, height);
   start = std::chrono::steady_clock::now();
-  render::Renderer renderer(context, inputs.scene, *shading_envmap, settings);
+  render::Renderer renderer(context, inputs.scene, prepared.shadingEnvmap(inputs.envmap), settings);
   double setup_ms = msSince(start);
   if (request.method == render::Method::kIsd)
     std::printf("ISD shader (%s): %s\n", variant_name.c_str(),

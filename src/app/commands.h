@@ -10,6 +10,7 @@ namespace isd::app {
 using Words = std::vector<std::string>;
 
 int runRender(const Words& words);   // cmd_render.cpp (needs Vulkan)
+int runView(const Words& words);     // src/view: the interactive window (needs Vulkan and GLFW)
 int runSh(const Words& words);       // src/sh_cli: `isd sh project|reconstruct`
 int runStress(const Words& words);   // src/sh_cli: `isd stress`
 int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the default scene and envmap

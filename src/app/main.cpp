@@ -12,6 +12,7 @@ constexpr const char* kUsage =
     "usage: isd <command> [options]\n"
     "commands:\n"
     "  render        render a glTF scene with environment-mapped mirror reflections\n"
+    "  view          the same renderer in a window: orbit camera, method switching, split screen\n"
     "  sh            spherical-harmonic tools: `isd sh project`, `isd sh reconstruct`\n"
     "  stress        numerical-stability report of the ISD math core\n"
     "  make-assets   write the built-in default scene (.glb) and envmap (.exr)\n"
@@ -25,6 +26,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"render", isd::app::runRender},
+    {"view", isd::app::runView},
     {"sh", isd::app::runSh},
     {"stress", isd::app::runStress},
     {"make-assets", isd::app::runMakeAssets},

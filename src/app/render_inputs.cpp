@@ -15,25 +15,35 @@ namespace isd::app {
 
 RenderInputs loadRenderInputs(const Args& args) {
   RenderInputs inputs;
-  if (auto path = args.get("scene")) {
-    inputs.scene = scene::loadGltfFile(*path);
-  } else {
-    std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
-    inputs.scene = scene::loadGltfFromMemory(glb, ".", "default scene");
-  }
-  if (auto path = args.get("env")) {
+  inputs.scene = loadSceneInput(args.get("scene"));
+  EnvmapInput env = loadEnvmapInput(args.get("env"));
+  inputs.envmap = std::move(env.envmap);
+  inputs.envmap_source = std::move(env.source);
+  inputs.irradiance_sh = env.irradiance_sh;
+  return inputs;
+}
+
+scene::Scene loadSceneInput(const std::optional<std::string>& path) {
+  if (path) return scene::loadGltfFile(*path);
+  std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
+  return scene::loadGltfFromMemory(glb, ".", "default scene");
+}
+
+EnvmapInput loadEnvmapInput(const std::optional<std::string>& path) {
+  EnvmapInput input;
+  if (path) {
     io::EnvLoadReport report;
-    inputs.envmap = io::loadEnvmap(*path, &report);
-    inputs.envmap_source = *path;
+    input.envmap = io::loadEnvmap(*path, &report);
+    input.source = *path;
     if (report.clamped_texels > 0)
       std::printf("envmap: clamped %zu negative or non-finite texels of %s to 0\n", report.clamped_texels,
                   path->c_str());
   } else {
-    inputs.envmap = content::makeDefaultEnvmap();
-    inputs.envmap_source = "default sky";
+    input.envmap = content::makeDefaultEnvmap();
+    input.source = "default sky";
   }
-  inputs.irradiance_sh = render::diffuseIrradianceSh(inputs.envmap);
-  return inputs;
+  input.irradiance_sh = render::diffuseIrradianceSh(input.envmap);
+  return input;
 }
 
 scene::Camera chooseCamera(const Args& args, const scene::Scene& scene) {

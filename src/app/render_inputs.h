@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -22,6 +23,15 @@ struct RenderInputs {
 
 // --scene / --env, or the built-in default scene and envmap when absent.
 RenderInputs loadRenderInputs(const Args& args);
+
+// The two halves of loadRenderInputs, for commands that load several envmaps (`isd view`).
+scene::Scene loadSceneInput(const std::optional<std::string>& path);  // nullopt: the built-in scene
+struct EnvmapInput {
+  ImageRGB envmap;
+  std::string source;
+  std::array<glm::vec3, 9> irradiance_sh{};
+};
+EnvmapInput loadEnvmapInput(const std::optional<std::string>& path);  // nullopt: the built-in sky
 
 // --eye/--target/--fov, else --camera INDEX, else the glTF's first camera, else a framing camera;
 // then --orbit DEG turns the eye about the vertical axis through the target.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,33 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
   return VK_FALSE;
 }
 
+bool supportsExtensions(VkPhysicalDevice device, const std::vector<std::string>& names) {
+  if (names.empty()) return true;
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> available(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, available.data()));
+  for (const std::string& name : names) {
+    bool found = false;
+    for (const auto& extension : available) found = found || name == extension.extensionName;
+    if (!found) return false;
+  }
+  return true;
+}
+
+// The first queue family with graphics and compute (and presentation, when asked for).
+std::optional<uint32_t> findQueueFamily(VkPhysicalDevice device, VkInstance instance,
+                                        const std::function<bool(VkInstance, VkPhysicalDevice, uint32_t)>& can_present) {
+  uint32_t family_count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &family_count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(family_count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &family_count, families.data());
+  const VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
+  for (uint32_t i = 0; i < family_count; ++i)
+    if ((families[i].queueFlags & needed) == needed && (!can_present || can_present(instance, device, i))) return i;
+  return std::nullopt;
+}
+
 int deviceTypeRank(VkPhysicalDeviceType type) {
   switch (type) {
     case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
@@ -59,9 +87,9 @@ Context::Context(const ContextOptions& options) : quiet_(options.quiet) {
 #else
   bool want_validation = true;
 #endif
-  createInstance(want_validation);
-  pickPhysicalDevice(options.device_substring);
-  createDevice();
+  createInstance(want_validation, options.instance_extensions);
+  pickPhysicalDevice(options);
+  createDevice(options);
 }
 
 Context::~Context() {
@@ -78,7 +106,7 @@ Context::~Context() {
   if (instance_) vkDestroyInstance(instance_, nullptr);
 }
 
-void Context::createInstance(bool want_validation) {
+void Context::createInstance(bool want_validation, const std::vector<std::string>& extra_extensions) {
   if (want_validation && !layerAvailable(kValidationLayer)) {
     if (envFlag("ISD_VALIDATION_FATAL"))
       throw Error(ExitCode::kValidation, std::string("validation was requested but ") + kValidationLayer +
@@ -115,12 +143,15 @@ void Context::createInstance(bool want_validation) {
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     info.pNext = &features;
   }
+  for (const std::string& name : extra_extensions) extensions.push_back(name.c_str());
   info.enabledLayerCount = static_cast<uint32_t>(layers.size());
   info.ppEnabledLayerNames = layers.data();
   info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
 
   VkResult result = vkCreateInstance(&info, nullptr, &instance_);
+  if (result == VK_ERROR_EXTENSION_NOT_PRESENT)
+    throw Error(ExitCode::kNoDevice, "the Vulkan instance lacks a window-system extension the window needs");
   if (result == VK_ERROR_INCOMPATIBLE_DRIVER || result == VK_ERROR_INITIALIZATION_FAILED)
     throw Error(ExitCode::kNoDevice, std::string(kLavapipeHint) + " (vkCreateInstance: " + vkResultName(result) + ")");
   VK_CHECK(result);
@@ -133,7 +164,8 @@ void Context::createInstance(bool want_validation) {
   }
 }
 
-void Context::pickPhysicalDevice(const std::string& substring) {
+void Context::pickPhysicalDevice(const ContextOptions& options) {
+  const std::string& substring = options.device_substring;
   uint32_t count = 0;
   VkResult result = vkEnumeratePhysicalDevices(instance_, &count, nullptr);
   if (result == VK_ERROR_INITIALIZATION_FAILED || count == 0) throw Error(ExitCode::kNoDevice, kLavapipeHint);
@@ -149,6 +181,8 @@ void Context::pickPhysicalDevice(const std::string& substring) {
     names += std::string(names.empty() ? "" : ", ") + props.deviceName;
     if (!substring.empty() && std::string(props.deviceName).find(substring) == std::string::npos) continue;
     if (VK_API_VERSION_MINOR(props.apiVersion) < 2 && VK_API_VERSION_MAJOR(props.apiVersion) == 1) continue;
+    if (!supportsExtensions(device, options.device_extensions)) continue;
+    if (options.can_present && !findQueueFamily(device, instance_, options.can_present)) continue;
     int rank = deviceTypeRank(props.deviceType);
     if (rank < best_rank) {
       best_rank = rank;
@@ -158,7 +192,11 @@ void Context::pickPhysicalDevice(const std::string& substring) {
   }
   if (!physical_device_) {
     if (!substring.empty())
-      throw Error(ExitCode::kNoDevice, "no Vulkan 1.2 device matches --device '" + substring + "' (found: " + names + ")");
+      throw Error(ExitCode::kNoDevice, "no Vulkan 1.2 device matches --device '" + substring + "'" +
+                                           (options.can_present ? " and can present to the window" : "") +
+                                           " (found: " + names + ")");
+    if (options.can_present)
+      throw Error(ExitCode::kNoDevice, "no Vulkan 1.2 device can present to the window (found: " + names + ")");
     throw Error(ExitCode::kNoDevice, std::string(kLavapipeHint) + " (no Vulkan 1.2 device among: " + names + ")");
   }
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
@@ -168,21 +206,10 @@ void Context::pickPhysicalDevice(const std::string& substring) {
                  properties_.deviceName);
 }
 
-void Context::createDevice() {
-  uint32_t family_count = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
-  std::vector<VkQueueFamilyProperties> families(family_count);
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
-  bool found = false;
-  for (uint32_t i = 0; i < family_count; ++i) {
-    VkQueueFlags needed = VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT;
-    if ((families[i].queueFlags & needed) == needed) {
-      queue_family_ = i;
-      found = true;
-      break;
-    }
-  }
-  if (!found) throw Error(ExitCode::kNoDevice, deviceName() + " has no graphics+compute queue");
+void Context::createDevice(const ContextOptions& options) {
+  std::optional<uint32_t> family = findQueueFamily(physical_device_, instance_, options.can_present);
+  if (!family) throw Error(ExitCode::kNoDevice, deviceName() + " has no graphics+compute queue");
+  queue_family_ = *family;
 
   VkPhysicalDeviceFeatures supported;
   vkGetPhysicalDeviceFeatures(physical_device_, &supported);
@@ -197,6 +224,10 @@ void Context::createDevice() {
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
   info.pEnabledFeatures = &enabled_features_;
+  std::vector<const char*> extensions;
+  for (const std::string& name : options.device_extensions) extensions.push_back(name.c_str());
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

@@ -1,5 +1,5 @@
 // The Vulkan instance, physical-device choice, logical device, its one queue and a command pool.
-// Headless: no window-system extension is requested. Device choice prefers discrete, then
+// Headless unless ContextOptions asks for window-system extensions (the viewer does). Device choice prefers discrete, then
 // integrated, virtual and finally CPU (lavapipe) devices, optionally filtered by a name substring.
 // Validation layers (with synchronization validation) are on in debug builds and when
 // ISD_VALIDATION=1; every message is printed and counted, and with ISD_VALIDATION_FATAL=1 a
@@ -9,6 +9,7 @@
 #include <atomic>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -20,6 +21,11 @@ struct ContextOptions {
   std::string device_substring;  // empty: best device by type
   bool force_validation = false;
   bool quiet = false;            // no device line on stdout
+  // For presentation (src/view): the surface extensions a window system needs, VK_KHR_swapchain,
+  // and a test that a device's queue family can present to it. Empty: headless.
+  std::vector<std::string> instance_extensions;
+  std::vector<std::string> device_extensions;
+  std::function<bool(VkInstance, VkPhysicalDevice, uint32_t queue_family)> can_present;
 };
 
 class Context {
@@ -29,6 +35,7 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
+  VkInstance instance() const { return instance_; }
   VkDevice device() const { return device_; }
   VkPhysicalDevice physicalDevice() const { return physical_device_; }
   VkQueue queue() const { return queue_; }
@@ -62,9 +69,9 @@ class Context {
   void reportValidationMessage(const char* message);
 
  private:
-  void createInstance(bool want_validation);
-  void pickPhysicalDevice(const std::string& substring);
-  void createDevice();
+  void createInstance(bool want_validation, const std::vector<std::string>& extra_extensions);
+  void pickPhysicalDevice(const ContextOptions& options);
+  void createDevice(const ContextOptions& options);
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -55,10 +55,15 @@ void writeExr(const std::filesystem::path& path, const ImageRGB& image) {
 
 void writePng(const std::filesystem::path& path, const ImageRGB& image, float exposure) {
   checkImage(image, path);
-  const std::vector<uint8_t> srgb = tonemapToSrgb8(image, exposure);
+  writePngSrgb8(path, image.width, image.height, tonemapToSrgb8(image, exposure));
+}
+
+void writePngSrgb8(const std::filesystem::path& path, int width, int height, const std::vector<uint8_t>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != static_cast<size_t>(width) * height * 3)
+    throw Error(ExitCode::kInternal, "refusing to write '" + path.string() + "': " + std::to_string(rgb.size()) +
+                                         " bytes for " + std::to_string(width) + " x " + std::to_string(height));
   std::vector<uint8_t> png;
-  if (!stbi_write_png_to_func(appendBytes, &png, image.width, image.height, 3, srgb.data(),
-                              image.width * 3))
+  if (!stbi_write_png_to_func(appendBytes, &png, width, height, 3, rgb.data(), width * 3))
     throw Error(ExitCode::kFileAccess, "cannot encode PNG for '" + path.string() + "'");
   writeFileAtomically(path, [&](const std::filesystem::path& temp_path) {
     writeBytes(temp_path, png);

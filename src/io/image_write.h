@@ -4,7 +4,9 @@
 // naming the path; an empty image or one whose texel count does not match its size is kInternal.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "core/image.h"
 
@@ -12,6 +14,8 @@ namespace isd::io {
 
 void writeExr(const std::filesystem::path& path, const ImageRGB& image);
 void writePng(const std::filesystem::path& path, const ImageRGB& image, float exposure);
+// Display-encoded 8-bit RGB bytes (row 0 at the top) as they are, e.g. what a window showed.
+void writePngSrgb8(const std::filesystem::path& path, int width, int height, const std::vector<uint8_t>& rgb);
 
 // Reads an EXR exactly as stored (no clamping, unlike loadEnvmap); used by tests to read outputs
 // back. Same errors as loadEnvmap.

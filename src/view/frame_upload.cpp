@@ -1,0 +1,51 @@
+#include "view/frame_upload.h"
+
+#include "core/error.h"
+
+namespace isd::view {
+namespace {
+
+void transition(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
+                VkAccessFlags dst_access, VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage) {
+  VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  barrier.srcAccessMask = src_access;
+  barrier.dstAccessMask = dst_access;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
+}
+
+}  // namespace
+
+double FrameUpload::copyToImage(VkImage image, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgb,
+                                bool bgra) {
+  const size_t pixels = static_cast<size_t>(width) * height;
+  if (rgb.size() != pixels * 3) throw Error(ExitCode::kInternal, "frame bytes do not match the swapchain size");
+  if (staging_.size() != pixels * 4)
+    staging_ = gpu::Buffer(context_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, gpu::Buffer::Memory::kHostVisible);
+  auto* out = static_cast<uint8_t*>(staging_.mapped());
+  const int red = bgra ? 2 : 0, blue = bgra ? 0 : 2;
+  for (size_t i = 0; i < pixels; ++i) {
+    out[4 * i + red] = rgb[3 * i];
+    out[4 * i + 1] = rgb[3 * i + 1];
+    out[4 * i + blue] = rgb[3 * i + 2];
+    out[4 * i + 3] = 255;
+  }
+  return context_.submitAndWait([&](VkCommandBuffer cmd) {
+    // UNDEFINED: the previous contents are overwritten whole, so they need not be kept.
+    transition(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+               VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width, height, 1};
+    vkCmdCopyBufferToImage(cmd, staging_.get(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    transition(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+               VK_ACCESS_TRANSFER_WRITE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+  });
+}
+
+}  // namespace isd::view
