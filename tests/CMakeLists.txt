@@ -22,6 +22,9 @@ add_subdirectory(scene)
 if(ISD_WITH_VULKAN)
   add_subdirectory(image)
 endif()
+if(ISD_WITH_VIEWER)
+  add_subdirectory(view)
+endif()
 
 # CI's smoke run of the benchmark (bench/benchmark.py --quick, < 1 minute here): it renders the
 # default scene with a few methods and checks that the SSAA ladder converges and ISD beats the
