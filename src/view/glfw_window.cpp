@@ -49,7 +49,10 @@ void onCursor(GLFWwindow* window, double x, double y) {
   }
   self.last_x_ = x;
   self.last_y_ = y;
+  self.cursor_inside_ = true;  // motion arrives while the cursor is over the window (or dragging)
 }
+
+void onCursorEnter(GLFWwindow* window, int entered) { owner(window).cursor_inside_ = entered == GLFW_TRUE; }
 
 void onButton(GLFWwindow* window, int button, int action, int) {
   if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) owner(window).pending().left_pressed = true;
@@ -85,6 +88,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
   glfwSetKeyCallback(window_, onKey);
   glfwSetCursorPosCallback(window_, onCursor);
   glfwSetMouseButtonCallback(window_, onButton);
+  glfwSetCursorEnterCallback(window_, onCursorEnter);
   glfwSetScrollCallback(window_, onScroll);
   glfwSetFramebufferSizeCallback(window_, onResize);
 }
@@ -141,7 +145,7 @@ InputEvents GlfwWindow::pollInput(double wait_seconds) {
   events.middle_down = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
   events.shift_held = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                       glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-  if (glfwGetWindowAttrib(window_, GLFW_HOVERED)) {
+  if (cursor_inside_) {
     events.cursor_x = last_x_;
     events.cursor_y = last_y_;
   }

@@ -56,6 +56,7 @@ class GlfwWindow {
   // GLFW callbacks forward here; public only for them.
   InputEvents& pending() { return pending_; }
   double last_x_ = -1, last_y_ = -1;
+  bool cursor_inside_ = false;
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -17,7 +17,7 @@ void putPixel(std::vector<uint8_t>& rgb, int width, int x, int y, uint8_t r, uin
 // of the area around the spot, in a framed square placed beside the cursor where it fits.
 void drawMagnifier(std::vector<uint8_t>& rgb, const std::vector<uint8_t>& source, int width, int height,
                    const Overlays& o) {
-  const int size = std::min({o.magnifier_size, width, height});
+  const int size = std::min(o.magnifier_size, std::min(width, height) / 2);  // leaves room to see around it
   const int zoom = std::max(1, o.magnifier_zoom);
   int left = o.magnifier_x + 24, top = o.magnifier_y + 24;  // below-right of the cursor ...
   if (left + size > width) left = o.magnifier_x - 24 - size;  // ... else on the other side

@@ -69,6 +69,8 @@ void saveScreenshot(const ViewerOptions& options, const RenderedFrame& frame, co
 }  // namespace
 
 int runViewer(const ViewerOptions& options, const scene::Scene& scene, std::vector<app::EnvmapInput> envmaps) {
+  // Line-buffered even into a pipe or file: the log of a long interactive session follows it live.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   GlfwWindow window(options.width, options.height, "isd view");
   gpu::Context context(presentingContextOptions(options));
   Swapchain swapchain(context, window.createSurface(context.instance()));
