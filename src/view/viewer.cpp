@@ -145,7 +145,9 @@ int runViewer(const ViewerOptions& options, const scene::Scene& scene, std::vect
       context.checkValidation("presenting");
       need_display = false;
       ++frames_drawn;
-      window.setTitle(titleText(state, frame, renderer.envmapSource(state.envmap), width, height, msSince(display_start)));
+      const double display_ms = msSince(display_start);
+      stats.add("(display)", display_ms);  // compose, tonemap, overlays, copy, present
+      window.setTitle(titleText(state, frame, renderer.envmapSource(state.envmap), width, height, display_ms));
     }
     if (control.screenshot) saveScreenshot(options, frame, shown, camera.camera(), state.exposure);
     if (options.screenshot_after > 0 && frames_drawn >= options.screenshot_after) {
@@ -153,7 +155,7 @@ int runViewer(const ViewerOptions& options, const scene::Scene& scene, std::vect
       break;
     }
   }
-  std::printf("viewer: %d frame(s) drawn; frame times per method (GPU work, without display):\n%s", frames_drawn,
+  std::printf("viewer: %d frame(s) drawn; frame times per method (GPU work) and of the display:\n%s", frames_drawn,
               stats.summary().c_str());
   return 0;
 }
