@@ -63,6 +63,13 @@ Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format,
 void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to,
                      VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
                      VkAccessFlags dst_access) {
+  transitionImage(cmd, image.get(), {image.aspect(), 0, image.mipLevels(), 0, image.layers()}, from, to, src_stage,
+                  src_access, dst_stage, dst_access);
+}
+
+void transitionImage(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+                     VkPipelineStageFlags dst_stage, VkAccessFlags dst_access) {
   VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   barrier.srcAccessMask = src_access;
   barrier.dstAccessMask = dst_access;
@@ -70,8 +77,8 @@ void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from
   barrier.newLayout = to;
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image.get();
-  barrier.subresourceRange = {image.aspect(), 0, image.mipLevels(), 0, image.layers()};
+  barrier.image = image;
+  barrier.subresourceRange = range;
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 

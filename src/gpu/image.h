@@ -42,6 +42,10 @@ class Image {
 void transitionImage(VkCommandBuffer cmd, const Image& image, VkImageLayout from, VkImageLayout to,
                      VkPipelineStageFlags src_stage, VkAccessFlags src_access, VkPipelineStageFlags dst_stage,
                      VkAccessFlags dst_access);
+// The same for an image this layer does not own (a swapchain image), over `range`.
+void transitionImage(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+                     VkPipelineStageFlags dst_stage, VkAccessFlags dst_access);
 
 // Puts freshly created images into GENERAL layout, where the compute passes read and write them.
 void makeGeneral(Context& context, std::initializer_list<const Image*> images);
