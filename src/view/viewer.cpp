@@ -99,12 +99,16 @@ int runViewer(const ViewerOptions& options, const scene::Scene& scene, std::vect
     if (need_swapchain) {
       int width = 0, height = 0;
       window.framebufferSize(width, height);
+      const VkExtent2D before = swapchain.extent();
       if (!swapchain.recreate(width, height)) {  // minimised: nothing to draw until it has an area
         window.pollInput(kIdleWaitSeconds);
         continue;
       }
       need_swapchain = false;
-      need_render = true;
+      // A new size needs a new render; a suboptimal or lost swapchain of the same size only a new display.
+      const VkExtent2D after = swapchain.extent();
+      if (after.width != before.width || after.height != before.height) need_render = true;
+      need_display = true;
     }
     const int width = static_cast<int>(swapchain.extent().width);
     const int height = static_cast<int>(swapchain.extent().height);
