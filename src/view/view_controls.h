@@ -24,7 +24,7 @@ struct ControlResult {
 
 class ViewControls {
  public:
-  // `size` = number of envmaps to cycle through.
+  // `envmap_count`: how many envmaps E cycles through.
   explicit ViewControls(size_t envmap_count) : envmap_count_(envmap_count) {}
 
   ControlResult apply(const InputEvents& events, int width, int height, ViewState& state, OrbitCamera& camera);

@@ -11,3 +11,6 @@ add_test(NAME ViewUnderXvfb COMMAND isd_view_tests --require-xvfb --gtest_filter
 set_tests_properties(ViewNoDisplay ViewUnderXvfb PROPERTIES
   ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1" TIMEOUT 600)
 set_tests_properties(ViewUnderXvfb PROPERTIES SKIP_RETURN_CODE 77)
+
+# The display-free parts (camera, split composition): ordinary unit tests.
+isd_add_test(isd_view_logic_tests SOURCES view_logic_test.cpp LIBS isd_view)
