@@ -154,7 +154,8 @@ int runRender(const Words& words) {
   if (env_mode != "sh" && env_mode != "full")
     throw Error(ExitCode::kUsage, "--env-mode must be 'sh' or 'full' (got '" + env_mode + "')");
   PrecomputeOptions precompute_options;
-  precompute_options.method = request.method;
+  precompute_options.cubemap = request.method == render::Method::kCubemap;
+  precompute_options.isd = request.method == render::Method::kIsd;
   precompute_options.env_full = env_mode == "full";
   const std::string lmax_text = args.getString("lmax", "15");
   precompute_options.lmax = lmax_text == "auto" ? 0 : args.getInt("lmax", 15);
@@ -216,8 +217,7 @@ int runRender(const Words& words) {
   if (filtered && !render::sceneHasMirrors(inputs.scene, settings.mirror_mode))
     std::printf("no mirror surfaces in %s (--mirror %s): no curvature, ISD or cube-map pass is built; the "
                 "image is the plain shading\n", inputs.scene.source.c_str(), mirror.c_str());
-  const Precomputed precomputed = precompute(precompute_options, inputs, settings);
-  const ImageRGB* shading_envmap = env_mode == "sh" ? &precomputed.band_limited.image : &inputs.envmap;
+  const Precomputed precomputed = precompute(precompute_options, inputs.envmap, inputs.scene, settings);
   const std::string& variant_name = precomputed.variant;
   std::printf("precomputation: %.1f ms\n", precomputed.ms);
 
@@ -227,7 +227,7 @@ int runRender(const Words& words) {
   gpu::Context context(options);
   render::checkResolution(context, width, height);
   start = std::chrono::steady_clock::now();
-  render::Renderer renderer(context, inputs.scene, *shading_envmap, settings);
+  render::Renderer renderer(context, inputs.scene, precomputed.shadingEnvmap(inputs.envmap), settings);
   double setup_ms = msSince(start);
   if (settings.isd)
     std::printf("ISD shaders (%s, %d pipelines, set up in %.0f ms): %s\n", variant_name.c_str(),

@@ -12,14 +12,16 @@
 
 namespace isd::app {
 
-Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings) {
+Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap, const scene::Scene& scene,
+                       render::RenderSettings& settings) {
   Precomputed result;
-  const uint64_t key = render::envmapKey(inputs.envmap);
+  result.env_full = options.env_full;
+  const uint64_t key = render::envmapKey(envmap);
   result.lmax = options.lmax;
   if (options.lmax == 0) {
     render::CacheReport report;
     const render::EnvSpectrum spectrum =
-        render::cachedSpectrum(inputs.envmap, key, render::kMaxIsdDegree, &report);
+        render::cachedSpectrum(envmap, key, render::kMaxIsdDegree, &report);
     result.lmax = sh::smallestDegreeWithin(spectrum.band_energy, spectrum.total_energy, options.lmax_tolerance,
                                options.lmax_auto_cap);
     double kept = 0.0;
@@ -37,32 +39,31 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
                                       std::to_string(render::kMaxGeneratedDegree) + " (see --help)");
 
   // ISD always integrates E_L; with --env-mode full it is the hybrid's low-frequency part.
-  if (!options.env_full || options.method == render::Method::kIsd) {
+  if (!options.env_full || options.isd) {
     render::CacheReport report;
-    result.band_limited = render::cachedBandLimitedEnv(inputs.envmap, key, result.lmax, options.window, &report);
+    result.band_limited = render::cachedBandLimitedEnv(envmap, key, result.lmax, options.window, &report);
     std::printf("E_L (lmax %d, window %s): %s in %.1f ms\n", result.lmax, sh::windowName(options.window),
                 report.text.c_str(), report.ms);
     result.ms += report.ms;
   }
-  const bool filtered = options.method == render::Method::kIsd || options.method == render::Method::kCubemap;
-  if (!filtered || !render::sceneHasMirrors(inputs.scene, settings.mirror_mode)) return result;
+  if (!(options.isd || options.cubemap) || !render::sceneHasMirrors(scene, settings.mirror_mode)) return result;
 
   // E_L has no detail finer than ~pi/L: 4(L+1) texels per face edge (at least 64, background
   // §7); the full map keeps its own resolution (a quarter of its width per face edge).
   auto cubeSize = [&](bool full) {
     int size = 1;
-    const int wanted = full ? std::max(64, inputs.envmap.width / 4) : std::max(64, 4 * (result.lmax + 1));
+    const int wanted = full ? std::max(64, envmap.width / 4) : std::max(64, 4 * (result.lmax + 1));
     while (size < wanted) size *= 2;
     return size;
   };
   const std::string band_key = "sh" + std::to_string(result.lmax) + sh::windowName(options.window);
-  if (options.method == render::Method::kCubemap) {
+  if (options.cubemap) {
     const int size = cubeSize(options.env_full);
     render::CacheReport report;
     const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
     if (options.env_full)
       settings.cubemap = render::cachedCube(key, "full", size, [&](glm::vec3 d) {
-        return render::sampleEquirectBilinear(inputs.envmap, d);
+        return render::sampleEquirectBilinear(envmap, d);
       }, &report);
     else
       settings.cubemap = render::cachedCube(key, band_key, size,
@@ -70,8 +71,8 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
     std::printf("cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size, settings.cubemap->levels.size(),
                 report.text.c_str(), report.ms);
     result.ms += report.ms;
-    return result;
   }
+  if (!options.isd) return result;
 
   render::IsdTableTiming table_timing;
   const render::IsdVariant variant = result.variant == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated;
@@ -83,7 +84,7 @@ Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inp
     render::CacheReport report;
     const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
     settings.residual_cube = render::cachedCube(key, "residual_" + band_key, size, [&](glm::vec3 d) {
-      return render::sampleEquirectBilinear(inputs.envmap, d) - render::evaluateShAt(coefficients, d);
+      return render::sampleEquirectBilinear(envmap, d) - render::evaluateShAt(coefficients, d);
     }, &report);
     std::printf("residual E - E_L cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size,
                 settings.residual_cube->levels.size(), report.text.c_str(), report.ms);

@@ -1,7 +1,8 @@
-// The one-off work before the GPU for `isd render` (and anything else that renders): E_L, the
-// --lmax auto choice, the cube map, the ISD tables and the adaptive path table, each through its
-// disk cache (render/derived_cache.h), with one log line per step saying what was reused and
-// what was built, and the total precomputation time.
+// The one-off work before the GPU for `isd render` and `isd view`: E_L, the --lmax auto choice,
+// the cube map, the ISD tables, the adaptive path table and the hybrid's residual cube, each
+// through its disk cache (render/derived_cache.h), with one log line per step saying what was
+// reused and what was built, and the total precomputation time. Shared so that the viewer
+// renders exactly what the headless tool renders.
 #pragma once
 
 #include <string>
@@ -14,7 +15,8 @@
 namespace isd::app {
 
 struct PrecomputeOptions {
-  render::Method method = render::Method::kIsd;
+  bool cubemap = false;        // bake the cube map (Method::kCubemap)
+  bool isd = false;            // ISD tables etc. (Method::kIsd)
   bool env_full = false;       // --env-mode full
   int lmax = 15;               // 0: --lmax auto
   double lmax_tolerance = 0.05;
@@ -28,12 +30,16 @@ struct PrecomputeOptions {
 struct Precomputed {
   int lmax = 0;                      // the degree used (chosen when --lmax auto)
   std::string variant;               // the ISD shader variant chosen
-  render::BandLimitedEnv band_limited;  // empty for --env-mode full
+  render::BandLimitedEnv band_limited;  // E_L; empty for --env-mode full without ISD
+  bool env_full = false;
   double ms = 0;                     // every step's time
+  // What the shading pass samples: E_L, or the original envmap with --env-mode full.
+  const ImageRGB& shadingEnvmap(const ImageRGB& envmap) const { return env_full ? envmap : band_limited.image; }
 };
 
 // Fills settings.cubemap / isd / adaptive_paths / isd_buckets as the method needs (none of them
 // for a scene without mirrors) and returns E_L.
-Precomputed precompute(const PrecomputeOptions& options, const RenderInputs& inputs, render::RenderSettings& settings);
+Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap, const scene::Scene& scene,
+                       render::RenderSettings& settings);
 
 }  // namespace isd::app
