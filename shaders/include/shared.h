@@ -154,9 +154,16 @@ ISD_CONST(int, kBindingCubeAlbedo, 3);
 ISD_CONST(int, kBindingCubeMap, 4);
 ISD_CONST(int, kBindingCubeOutput, 5);
 
-// Residual pass (the full-frequency hybrid's high frequencies) push constants.
+// Residual pass (the full-frequency hybrid's high frequencies, set 0).
+ISD_CONST(int, kBindingResidualReflection, 0);  // kernel axis image (r; zero for non-mirror pixels)
+ISD_CONST(int, kBindingResidualDx, 1);          // dr/dx
+ISD_CONST(int, kBindingResidualDy, 2);          // dr/dy
+ISD_CONST(int, kBindingResidualAlbedo, 3);
+ISD_CONST(int, kBindingResidualMap, 4);         // sampler2D: E - E_L, equirect, mip-mapped
+ISD_CONST(int, kBindingResidualOutput, 5);      // read-write: the ISD result, residual added
+
 ISD_STRUCT(ResidualPush) {
-  vec4 cube;  // x = angle of one level-0 texel at a face centre, (pi / 2) / size (radians)
+  vec4 map;  // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level
 };
 
 // Tonemap and FXAA passes (set 0).

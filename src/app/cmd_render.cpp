@@ -266,7 +266,7 @@ int runRender(const Words& words) {
   else
     std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
                 median.shade_ms, median.curvature_ms, median.isd_ms,
-                settings.residual_cube ? (" incl. residual " + std::to_string(median.residual_ms).substr(0, 5)).c_str() : "",
+                settings.residual ? (" incl. residual " + std::to_string(median.residual_ms).substr(0, 5)).c_str() : "",
                 median.fxaa_ms);
   if (settings.isd && !settings.adaptive_paths)
     std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",

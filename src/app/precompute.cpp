@@ -9,6 +9,7 @@
 #include "render/envmap_sampling.h"
 #include "render/isd_shader_source.h"
 #include "render/isd_table.h"
+#include "render/residual_pass.h"
 
 namespace isd::app {
 
@@ -80,14 +81,12 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
   std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
   result.ms += table_timing.ms;
   if (options.env_full) {
-    const int size = cubeSize(true);
     render::CacheReport report;
-    const sh::ShCoefficientsRGB& coefficients = result.band_limited.coefficients;
-    settings.residual_cube = render::cachedCube(key, "residual_" + band_key, size, [&](glm::vec3 d) {
-      return render::sampleEquirectBilinear(envmap, d) - render::evaluateShAt(coefficients, d);
+    settings.residual = render::cachedImage(key, "residual_" + band_key, [&] {
+      return render::residualImage(envmap, result.band_limited.coefficients);
     }, &report);
-    std::printf("residual E - E_L cube map (%d^2 per face, %zu mips): %s in %.1f ms\n", size,
-                settings.residual_cube->levels.size(), report.text.c_str(), report.ms);
+    std::printf("residual E - E_L (%dx%d): %s in %.1f ms\n", settings.residual->width, settings.residual->height,
+                report.text.c_str(), report.ms);
     result.ms += report.ms;
   }
   if (options.adaptive != "off") {

@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "shaders/cubemap_comp.spv.h"
-#include "shaders/residual_comp.spv.h"
 #include "shared.h"
 
 namespace isd::render {
@@ -54,8 +53,8 @@ CubeFaces bakeCube(int size, const std::function<glm::vec3(glm::vec3)>& radiance
 }
 
 CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                         const gpu::Image& output, const CubeFaces& faces, Mode mode)
-    : width_(output.width()), height_(output.height()), mode_(mode) {
+                         const gpu::Image& output, const CubeFaces& faces)
+    : width_(output.width()), height_(output.height()) {
   const uint32_t size = static_cast<uint32_t>(faces.size);
   cube_ = gpu::Image(context, size, size, VK_FORMAT_R32G32B32A32_SFLOAT,
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -73,8 +72,6 @@ CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, cons
                                 static_cast<float>(faces.levels.size() - 1));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
-  const bool residual = mode == Mode::kResidual;
   const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
       computeBinding(shared::kBindingCubeReflection, storage),
       computeBinding(shared::kBindingCubeDx, storage),
@@ -83,12 +80,9 @@ CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, cons
       computeBinding(shared::kBindingCubeMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER),
       computeBinding(shared::kBindingCubeOutput, storage),
   }};
-  push_.cube = glm::vec4(0.5f * static_cast<float>(M_PI) / static_cast<float>(faces.size), 0.0f, 0.0f, 0.0f);
-  if (residual)
-    pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
-  else
-    pass_ = ComputePass(context, kSpirv_cubemap_comp, bindings, 0);
+  pass_ = ComputePass(context, kSpirv_cubemap_comp, bindings, 0);
   gpu::DescriptorSet& set = pass_.descriptors();
+  const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
   set.writeImage(shared::kBindingCubeReflection, storage, curvature.kernelAxis().view(), general);
   set.writeImage(shared::kBindingCubeDx, storage, curvature.reflectionDx().view(), general);
   set.writeImage(shared::kBindingCubeDy, storage, curvature.reflectionDy().view(), general);
@@ -98,11 +92,6 @@ CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, cons
   set.writeImage(shared::kBindingCubeOutput, storage, output.view(), general);
 }
 
-void CubemapPass::record(VkCommandBuffer cmd) const {
-  if (mode_ == Mode::kResidual)
-    pass_.record(cmd, std::as_bytes(std::span(&push_, 1)), width_, height_);
-  else
-    pass_.record(cmd, {}, width_, height_);
-}
+void CubemapPass::record(VkCommandBuffer cmd) const { pass_.record(cmd, {}, width_, height_); }
 
 }  // namespace isd::render

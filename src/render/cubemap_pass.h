@@ -31,20 +31,14 @@ CubeFaces bakeCube(int size, const std::function<glm::vec3(glm::vec3)>& radiance
 
 class CubemapPass {
  public:
-  // kBaseline (shaders/cubemap.comp): textureGrad of E_L or E, overwriting mirror pixels.
-  // kResidual (shaders/residual.comp): the hybrid's residual E - E_L, integrated over the pixel's
-  // footprint box and added to the ISD result.
-  enum class Mode { kBaseline, kResidual };
   CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-              const gpu::Image& output, const CubeFaces& faces, Mode mode = Mode::kBaseline);
+              const gpu::Image& output, const CubeFaces& faces);
 
   void record(VkCommandBuffer cmd) const;
   float anisotropy() const { return anisotropy_; }
 
  private:
   uint32_t width_, height_;
-  shared::ResidualPush push_{};
-  Mode mode_;
   float anisotropy_ = 1.0f;
   gpu::Image cube_;
   gpu::DeviceHandle<VkSampler> sampler_;

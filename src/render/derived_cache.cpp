@@ -225,6 +225,29 @@ EnvSpectrum cachedSpectrum(const ImageRGB& envmap, uint64_t key, int lmax, Cache
   return throughCache<EnvSpectrum>(name, "spectrum", build, encode, decode, report);
 }
 
+ImageRGB cachedImage(uint64_t key, const std::string& what, const std::function<ImageRGB()>& build,
+                     CacheReport* report) {
+  const std::string name = "image_" + hex(key) + "_" + what + ".bin";
+  auto encode = [](const ImageRGB& image) {
+    Writer w;
+    w.put<int32_t>(image.width);
+    w.put<int32_t>(image.height);
+    w.putArray(image.texels);
+    return w.bytes;
+  };
+  auto decode = [](const std::vector<uint8_t>& bytes) -> std::optional<ImageRGB> {
+    Reader r{bytes};
+    const int32_t width = r.get<int32_t>(), height = r.get<int32_t>();
+    std::vector<float> texels = r.getArray<float>();
+    if (!r.finished() || width <= 0 || height <= 0 || texels.size() != 3 * static_cast<size_t>(width) * height)
+      return std::nullopt;
+    ImageRGB image(width, height);
+    image.texels = std::move(texels);
+    return image;
+  };
+  return throughCache<ImageRGB>(name, "image", build, encode, decode, report);
+}
+
 CubeFaces cachedCube(uint64_t key, const std::string& what, int size,
                      const std::function<glm::vec3(glm::vec3)>& radiance, CacheReport* report) {
   const std::string name = "cube_" + hex(key) + "_" + what + "_" + std::to_string(size) + ".bin";

@@ -1,6 +1,6 @@
 // The disk cache of derived data that depends only on its inputs (docs/method.md "Caches"): the
-// envmap's SH coefficients with their E_L image, the band-energy spectrum for --lmax auto, and
-// baked cube maps, each keyed by a hash of the envmap's texels and every parameter that shapes
+// envmap's SH coefficients with their E_L image, the band-energy spectrum for --lmax auto, baked
+// cube maps and the hybrid's residual image, each keyed by a hash of the envmap's texels and every parameter that shapes
 // it. Blobs carry a magic, a format version, their kind and an FNV-1a checksum of the payload,
 // and are written atomically (temporary file + rename): a truncated, corrupt or stale file reads
 // as a miss and is rebuilt. Decomposition tables and generated SPIR-V have caches of their own
@@ -43,6 +43,11 @@ struct EnvSpectrum {
   double total_energy = 0;
 };
 EnvSpectrum cachedSpectrum(const ImageRGB& envmap, uint64_t key, int lmax, CacheReport* report);
+
+// An image derived from the envmap (the hybrid's residual E - E_L), through the cache under
+// `what` (e.g. "residual_sh15hann").
+ImageRGB cachedImage(uint64_t key, const std::string& what, const std::function<ImageRGB()>& build,
+                     CacheReport* report);
 
 // bakeCube through the cache; `what` names the radiance source in the key (e.g. "sh15hann", "full").
 CubeFaces cachedCube(uint64_t key, const std::string& what, int size,

@@ -28,9 +28,10 @@ uint64_t estimateRendererDeviceBytes(const scene::Scene& scene, const ImageRGB& 
   if (settings.isd) uploaded += settings.isd->table.weights.size() * sizeof(float);
   for (const std::optional<IsdSetup>& bucket : settings.isd_buckets)
     if (bucket) uploaded += bucket->table.weights.size() * sizeof(float);
-  for (const std::optional<CubeFaces>* cube : {&settings.cubemap, &settings.residual_cube})
-    if (*cube)
-      for (const std::vector<float>& level : (*cube)->levels) uploaded += level.size() * sizeof(float);
+  if (settings.cubemap)
+    for (const std::vector<float>& level : settings.cubemap->levels) uploaded += level.size() * sizeof(float);
+  if (settings.residual)
+    uploaded += static_cast<uint64_t>(settings.residual->width) * settings.residual->height * kRgba32f * 4 / 3;
   return bytes + 2 * uploaded;
 }
 

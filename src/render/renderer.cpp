@@ -54,9 +54,8 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
     curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height, *lists_, paths);
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
-  if (settings.isd && settings.residual_cube)
-    residual_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.residual_cube,
-                                             CubemapPass::Mode::kResidual);
+  if (settings.isd && settings.residual)
+    residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *settings.residual);
 }
 
 void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {

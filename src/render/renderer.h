@@ -22,6 +22,7 @@
 #include "render/gpu_scene.h"
 #include "render/isd_pass.h"
 #include "render/pixel_lists.h"
+#include "render/residual_pass.h"
 #include "render/shade_pass.h"
 #include "scene/scene.h"
 
@@ -49,9 +50,9 @@ struct RenderSettings {
   std::optional<sh::AdaptivePathTable> adaptive_paths;
   std::vector<std::optional<IsdSetup>> isd_buckets;
   std::optional<CubeFaces> cubemap;  // set to enable Method::kCubemap (curvature + cube-map passes)
-  // Full-frequency hybrid: with `isd`, the residual E - E_L baked into a cube map, filtered by the
-  // same footprint (textureGrad on the analytic dr) and added to ISD's result.
-  std::optional<CubeFaces> residual_cube;
+  // Full-frequency hybrid: with `isd`, the residual E - E_L (equirect, render/residual_pass.h),
+  // integrated over each pixel's footprint and added to ISD's result.
+  std::optional<ImageRGB> residual;
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   float exposure = 1.0f;        // the display transform FXAA runs after
 };
@@ -137,7 +138,7 @@ class Renderer {
   };
   std::vector<PathPass> path_passes_;  // adaptive ISD, one per path the table uses
   std::unique_ptr<CubemapPass> cubemap_;
-  std::unique_ptr<CubemapPass> residual_;  // full-frequency hybrid
+  std::unique_ptr<ResidualPass> residual_;  // full-frequency hybrid
   std::unique_ptr<FxaaPass> fxaa_;
 };
 

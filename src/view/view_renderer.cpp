@@ -41,7 +41,7 @@ double ViewRenderer::ensure(const RendererKey& key) {
   settings.isd = methods_.isd;
   settings.adaptive_paths = methods_.adaptive_paths;
   settings.isd_buckets = methods_.isd_buckets;
-  settings.residual_cube = methods_.residual_cube;
+  settings.residual = methods_.residual;
   renderer_ = std::make_unique<render::Renderer>(context_, scene_, prepared_.shadingEnvmap(env.envmap), settings);
   key_ = key;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

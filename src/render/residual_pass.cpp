@@ -1,0 +1,85 @@
+#include "render/residual_pass.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "shaders/residual_comp.spv.h"
+#include "sh/sh_projection.h"
+
+namespace isd::render {
+
+ImageRGB residualImage(const ImageRGB& envmap, const sh::ShCoefficientsRGB& band_limited) {
+  // Same texel centres as the projection's (docs/conventions.md), so E_L is exact at each texel.
+  ImageRGB residual = sh::reconstructEquirect(band_limited, envmap.width, envmap.height);
+  for (size_t i = 0; i < residual.texels.size(); ++i) residual.texels[i] = envmap.texels[i] - residual.texels[i];
+  return residual;
+}
+
+std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image) {
+  std::vector<std::vector<float>> levels;
+  int w = image.width, h = image.height;
+  std::vector<float> level(static_cast<size_t>(w) * h * 4);
+  for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) level[4 * i + c] = image.texels[3 * i + c];
+    level[4 * i + 3] = 1.0f;
+  }
+  levels.push_back(level);
+  while (w > 1 || h > 1) {
+    const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+    const std::vector<float>& above = levels.back();
+    std::vector<float> next(static_cast<size_t>(nw) * nh * 4);
+    for (int y = 0; y < nh; ++y)
+      for (int x = 0; x < nw; ++x)
+        for (int c = 0; c < 4; ++c) {
+          auto at = [&](int i, int j) {
+            return above[(static_cast<size_t>(std::min(j, h - 1)) * w + std::min(i, w - 1)) * 4 + c];
+          };
+          next[(static_cast<size_t>(y) * nw + x) * 4 + c] =
+              0.25f * (at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1));
+        }
+    levels.push_back(std::move(next));
+    w = nw, h = nh;
+  }
+  return levels;
+}
+
+ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
+                           const gpu::Image& output, const ImageRGB& residual)
+    : width_(output.width()), height_(output.height()) {
+  const std::vector<std::vector<float>> levels = equirectMipChain(residual);
+  map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
+                    VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                    static_cast<uint32_t>(levels.size()));
+  gpu::uploadMipChain(context, map_, levels);
+  sampler_ = gpu::createSampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
+                                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f, static_cast<float>(levels.size() - 1));
+  push_.map = glm::vec4(static_cast<float>(M_PI) / static_cast<float>(residual.height),
+                        static_cast<float>(levels.size() - 1), 0.0f, 0.0f);
+
+  const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
+      computeBinding(shared::kBindingResidualReflection, storage),
+      computeBinding(shared::kBindingResidualDx, storage),
+      computeBinding(shared::kBindingResidualDy, storage),
+      computeBinding(shared::kBindingResidualAlbedo, storage),
+      computeBinding(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER),
+      computeBinding(shared::kBindingResidualOutput, storage),
+  }};
+  pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
+  gpu::DescriptorSet& set = pass_.descriptors();
+  const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
+  set.writeImage(shared::kBindingResidualReflection, storage, curvature.kernelAxis().view(), general);
+  set.writeImage(shared::kBindingResidualDx, storage, curvature.reflectionDx().view(), general);
+  set.writeImage(shared::kBindingResidualDy, storage, curvature.reflectionDy().view(), general);
+  set.writeImage(shared::kBindingResidualAlbedo, storage, gbuffer.albedo().view(), general);
+  set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
+                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
+  set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
+}
+
+void ResidualPass::record(VkCommandBuffer cmd) const {
+  pass_.record(cmd, std::as_bytes(std::span(&push_, 1)), width_, height_);
+}
+
+}  // namespace isd::render

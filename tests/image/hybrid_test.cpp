@@ -1,0 +1,176 @@
+// The full-frequency hybrid (`--method isd --env-mode full`): ISD on E_L plus the residual
+// E - E_L filtered over the pixel's footprint. Its seam must be invisible: a flat mirror
+// reproduces the full-resolution lookup, a constant envmap comes back unchanged, and along a sweep
+// of footprints every band is attenuated once and only once (the part of a band ISD takes and the
+// part the residual takes add up to the whole band, with a loss that grows smoothly with width).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/precompute.h"
+#include "image/render_fixture.h"
+#include "render/camera_setup.h"
+#include "render/renderer.h"
+#include "sh/frame.h"
+#include "sh/sh_eval.h"
+#include "sh/sh_projection.h"
+
+namespace isd::test {
+namespace {
+
+struct Hybrid {
+  ImageRGB image, lookup, sh_only;  // hybrid, plain full-envmap lookup, ISD of E_L alone
+  render::KernelImages kernel;
+};
+
+// Renders `scene` with the hybrid, the full-envmap lookup (`none`, same renderer) and SH-only ISD.
+Hybrid renderHybrid(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera, int width,
+                    int height, const std::string& adaptive, sh::Window window = sh::kDefaultWindow) {
+  app::PrecomputeOptions options;
+  options.isd = true;
+  options.env_full = true;
+  options.adaptive = adaptive;
+  options.window = window;
+  render::RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  const app::Precomputed pre = app::precompute(options, envmap, scene, settings);
+  render::Renderer renderer(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+  const render::CameraFrame frame = render::makeCameraFrame(camera, width, height, 0.01f);
+  Hybrid result;
+  result.image = renderer.render(frame, {render::Method::kIsd, 1});
+  result.kernel = renderer.readKernelImages();
+  result.lookup = renderer.render(frame, {render::Method::kNone, 1});
+  settings.residual.reset();
+  render::Renderer sh_only(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+  result.sh_only = sh_only.render(frame, {render::Method::kIsd, 1});
+  return result;
+}
+
+bool isMirror(const render::KernelImages& kernel, size_t i) {
+  return kernel.reflected.texels[3 * i] != 0 || kernel.reflected.texels[3 * i + 1] != 0 ||
+         kernel.reflected.texels[3 * i + 2] != 0;
+}
+
+double rmsOverMirror(const ImageRGB& a, const ImageRGB& b, const render::KernelImages& kernel) {
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < a.texels.size() / 3; ++i) {
+    if (!isMirror(kernel, i)) continue;
+    for (int c = 0; c < 3; ++c) sum += std::pow(a.texels[3 * i + c] - b.texels[3 * i + c], 2.0);
+    ++n;
+  }
+  return std::sqrt(sum / (3.0 * std::max<size_t>(n, 1)));
+}
+
+// A flat mirror's footprint is about a pixel, below a texel of the residual cube, so the hybrid is
+// E_L(r) + (E - E_L)(r) = E(r) up to resampling the residual through the cube map: it must recover
+// nearly all of the detail SH-only ISD loses (bound: 10% of SH-only's RMS difference from the
+// plain lookup; measured ~2-4%), on an envmap with sharp edges.
+TEST(Hybrid, FlatMirrorReproducesTheFullEnvmapLookup) {
+  const glm::vec3 corners[4] = {{-3, -1, 3}, {3, -1, 3}, {3, -1, -3}, {-3, -1, -3}};
+  const scene::Scene quad = makeQuadScene(corners, glm::vec3(0, 1, 0), glm::vec3(1.0f));
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.2f, 2.5f);
+  camera.target = glm::vec3(0.0f, -0.8f, -1.0f);
+  const Hybrid h = renderHybrid(quad, makeTestEnvmap(512), camera, 160, 120, "on");
+  const double hybrid_error = rmsOverMirror(h.image, h.lookup, h.kernel);
+  const double sh_error = rmsOverMirror(h.sh_only, h.lookup, h.kernel);
+  std::printf("flat mirror, RMS difference from the full lookup: hybrid %.5f, SH-only ISD %.5f\n", hybrid_error,
+              sh_error);
+  ASSERT_GT(sh_error, 0.01);  // the envmap has detail E_15 cannot hold
+  EXPECT_LT(hybrid_error, 0.1 * sh_error);
+}
+
+// E_L of a constant is the constant (the projection is exact for it) and the residual is zero.
+TEST(Hybrid, ConstantEnvmapIsReturnedUnchanged) {
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 48, 96, glm::vec3(0.8f, 0.6f, 0.4f));
+  ImageRGB constant(256, 128);
+  for (size_t i = 0; i < constant.texels.size(); i += 3)
+    constant.texels[i] = 1.5f, constant.texels[i + 1] = 0.7f, constant.texels[i + 2] = 0.2f;
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.0f, 3.5f);
+  camera.target = glm::vec3(0.0f);
+  const Hybrid h = renderHybrid(sphere, constant, camera, 96, 72, "on");
+  double worst = 0;
+  size_t mirrors = 0;
+  const float expected[3] = {0.8f * 1.5f, 0.6f * 0.7f, 0.4f * 0.2f};
+  for (size_t i = 0; i < h.image.texels.size() / 3; ++i) {
+    if (!isMirror(h.kernel, i)) continue;
+    ++mirrors;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(h.image.texels[3 * i + c] - expected[c]) / expected[c]));
+  }
+  ASSERT_GT(mirrors, 1000u);
+  EXPECT_LT(worst, 2e-3);  // float ISD sums and the albedo's 16-bit G-buffer storage
+}
+
+// A band-l envmap (plus a constant), seen in a mirror sphere whose footprints range from tiny at
+// the centre to wide near the rim. Per footprint bin, the effective attenuation of the band is
+// a = sum (I - dc) Y / sum Y^2 with Y the unfiltered band at r. For l = 6 <= L, the Hann window
+// sends 69% of the band through ISD (the Gaussian's exact integral) and 31% through the residual
+// (a box of the same variance, equal to second order on a smooth band): together a must follow
+// the Gaussian's own attenuation, measured by ISD of the unwindowed band alone (E_15 = E exactly
+// then); a double-counted part would push a up by up to 31%, a missing one down by as much. For
+// l = 24 > L everything is residual: a starts near 1 and falls monotonically with the width.
+struct Sweep {
+  std::vector<double> sigma, attenuation, gaussian;
+};
+
+Sweep attenuationSweep(int l) {
+  const int k = l / 2;
+  sh::ShCoefficientsRGB band(l, sh::Window::kNone);
+  band.rgb[0] = {2.0 * std::sqrt(4.0 * M_PI), 2.0 * std::sqrt(4.0 * M_PI), 2.0 * std::sqrt(4.0 * M_PI)};
+  band.rgb[sh::shIndex(l, k)] = {1.0, 1.0, 1.0};
+  const ImageRGB envmap = sh::reconstructEquirect(band, 1024, 512);
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 96, 192, glm::vec3(1.0f));
+  std::vector<double> sum_iy(12, 0.0), sum_gy(12, 0.0), sum_yy(12, 0.0), sum_sigma(12, 0.0), count(12, 0.0);
+  // Fewer pixels on the sphere give wider footprints: 100, 40 and 20 pixels across.
+  for (auto [width, distance] : {std::pair{160, 3.0f}, std::pair{64, 3.0f}, std::pair{64, 6.0f}}) {
+    scene::Camera camera;
+    camera.eye = glm::vec3(0.0f, 0.3f, distance);
+    camera.target = glm::vec3(0.0f);
+    camera.yfov_degrees = 40.0f;
+    const Hybrid h = renderHybrid(sphere, envmap, camera, width, width * 3 / 4, "off");
+    const ImageRGB gaussian = renderHybrid(sphere, envmap, camera, width, width * 3 / 4, "off", sh::Window::kNone).sh_only;
+    for (size_t i = 0; i < h.image.texels.size() / 3; ++i) {
+      if (h.kernel.interior_mirror.texels[3 * i] == 0) continue;
+      const float* r = &h.kernel.reflected.texels[3 * i];
+      const sh::Vec3 s = sh::toShFrame({r[0], r[1], r[2]});
+      const double y = sh::evaluateSh(l, s.x, s.y, s.z)[sh::shIndex(l, k)];
+      const double sigma = h.kernel.sigmas.texels[3 * i];
+      const int bin = std::clamp(static_cast<int>(std::floor(std::log2(sigma / 0.004))), 0, 11);
+      sum_iy[bin] += (h.image.texels[3 * i + 1] - 2.0) * y;
+      sum_gy[bin] += (gaussian.texels[3 * i + 1] - 2.0) * y;
+      sum_yy[bin] += y * y;
+      sum_sigma[bin] += sigma;
+      count[bin] += 1;
+    }
+  }
+  Sweep sweep;
+  for (int b = 0; b < 12; ++b)
+    if (count[b] >= 100 && sum_yy[b] > 0) {
+      sweep.sigma.push_back(sum_sigma[b] / count[b]);
+      sweep.attenuation.push_back(sum_iy[b] / sum_yy[b]);
+      sweep.gaussian.push_back(sum_gy[b] / sum_yy[b]);
+      std::printf("l = %d, sigma_major ~%.4f (%4.0f px): hybrid attenuation %.3f, Gaussian (ISD of E alone) %.3f\n", l,
+                  sweep.sigma.back(), count[b], sweep.attenuation.back(), sweep.gaussian.back());
+    }
+  return sweep;
+}
+
+TEST(Hybrid, FootprintSweepAttenuatesEachBandOnce) {
+  const Sweep low = attenuationSweep(6);
+  ASSERT_GE(low.sigma.size(), 4u);
+  for (size_t b = 0; b < low.sigma.size(); ++b) EXPECT_NEAR(low.attenuation[b], low.gaussian[b], 0.02) << low.sigma[b];
+  EXPECT_LT(low.gaussian.back(), 0.97);  // the sweep reaches footprints that do attenuate band 6
+
+  const Sweep high = attenuationSweep(24);
+  ASSERT_GE(high.sigma.size(), 4u);
+  EXPECT_GT(high.attenuation.front(), 0.85);
+  EXPECT_LT(high.attenuation.back(), 0.6);
+  for (size_t b = 1; b < high.sigma.size(); ++b)
+    EXPECT_LE(high.attenuation[b], high.attenuation[b - 1] + 0.03) << high.sigma[b];
+}
+
+}  // namespace
+}  // namespace isd::test
