@@ -11,8 +11,9 @@
 // kMaxTapsPerAxis^2 stratified lookups, each prefiltered by a mip level whose texel is about half
 // the tap spacing (so the taps tile the parallelogram without gaps: a midpoint rule of the
 // prefiltered map). Measured on the default scene at 240x180 against SSAA 16x16 (interior mirror
-// RMSE, cube-map version of this pass): 4 taps/axis at the spacing's level 0.61, 4 one level
-// finer 0.53, 6 one level finer 0.47, 8 half a level finer 0.45 at 1.25x the time of 6.
+// RMSE; SSAA 4x4 has 0.47): with at most 6 taps per axis, the spacing's own level 0.60, half a
+// level finer 0.57, one level finer 0.55, 1.5 levels finer 0.58; 8 taps one level finer 0.48.
+// The small sun of the default sky is what needs the taps.
 // The level is chosen from the texel height pi/H, the equator's texel size: towards the poles a
 // row's texels narrow in u, so there the filter is a little short along u (never too wide).
 // A tiny footprint reads level 0 bilinearly, on the envmap's own texel grid: with E_L(r) from ISD
@@ -29,7 +30,7 @@ layout(set = 0, binding = kBindingResidualMap) uniform sampler2D residual;
 layout(set = 0, binding = kBindingResidualOutput, rgba32f) uniform image2D out_color;
 layout(push_constant) uniform Push { ResidualPush push; };
 
-const int kMaxTapsPerAxis = 6;
+const int kMaxTapsPerAxis = 8;
 
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
