@@ -25,8 +25,11 @@ if(ISD_FUZZ)
 endif()
 if(ISD_SANITIZE)
   # UB is made fatal (no recovery) so a test or a fuzz target fails on it instead of printing on.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  # The vptr check is left out: it needs the RTTI of every polymorphic class it sees, and Debian's
+  # static glslang is built without RTTI (linking fails on typeinfo for glslang::TShader).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined)
 endif()
 # Vulkan structs are value-initialised from their sType alone (`VkFoo info{VK_STRUCTURE_TYPE_FOO}`).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
