@@ -26,6 +26,7 @@ import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from atomic_write import atomic_imsave, atomic_open, atomic_savefig  # noqa: E402  (bench/atomic_write.py)
+import extra_tables  # noqa: E402  (bench/extra_tables.py)
 try:
     import flip_evaluator
 except ImportError:  # CI's smoke run without the PyPI package: FLIP columns are left empty
@@ -47,7 +48,12 @@ METHODS = [("none", ["--method", "none"], 5),
            ("isd15+fxaa12", ["--method", "isd+fxaa", "--lmax", "15"], 5),
            ("isd15-plain", ["--method", "isd", "--lmax", "15", "--adaptive", "off"], 5),
            ("isd15-bands", ["--method", "isd", "--lmax", "15", "--adaptive", "bands"], 5),
+           ("isd15-sh", ["--method", "isd", "--lmax", "15", "--env-mode", "sh"], 5),
            ("isd15", ["--method", "isd", "--lmax", "15"], 5)]
+# In --env-mode full, isd is the hybrid (ISD of E_L + the filtered residual) and isd15-sh is SH-only
+# ISD judged against the full-frequency reference; the bands-only variant is an sh-mode row.
+SH_ONLY = {"isd15-bands"}
+FULL_ONLY = {"isd15-sh"}
 QUICK_METHODS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "isd15-plain", "isd15"]
 REFERENCE = ("ssaa16", ["--method", "ssaa", "--ssaa", "16"], 1)
 CONVERGENCE = ("ssaa32", ["--method", "ssaa", "--ssaa", "32"], 1)
@@ -98,7 +104,7 @@ def pareto(rows, key):
     return front
 
 
-def run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence):
+def run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence, with_degrees=False):
     print(f"scene {index + 1}: {name} (--env-mode {env_mode})", flush=True)
     prefix = f"{env_mode}{index}_"
     mode_args = ["--env-mode", env_mode]
@@ -111,11 +117,13 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
     mask_exr = os.path.join(OUT, prefix + "aov", "interior_mirror.exr")
     mask = mpimg.imread(os.path.join(OUT, prefix + "aov", "interior_mirror.png"))[..., 0] > 0.5
     rows, paths = [], {}
-    ladder = [m for m in methods if env_mode == "sh" or not m[0].startswith("isd")]
+    ladder = [m for m in methods if m[0] not in (FULL_ONLY if env_mode == "sh" else SH_ONLY)]
     if convergence:
         ladder = ladder + [CONVERGENCE]
     for label, method_args, frames in ladder:
-        exr, png, ms, text = render(prefix + label, scene_args + mode_args, method_args, frames, width, height)
+        own_mode = "--env-mode" in method_args  # the row names its own mode (isd15-sh)
+        exr, png, ms, text = render(prefix + label, scene_args + ([] if own_mode else mode_args), method_args, frames,
+                                    width, height)
         m = metrics(ref_exr, exr, mask_exr)
         flip_all, flip_mask, error_map = flip(ref_png, png, mask)
         rows.append(dict(method=label, ms=ms, flip=flip_all, flip_mask=flip_mask, **m))
@@ -128,7 +136,9 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
     labels = [label for label, _, _ in ladder if label != CONVERGENCE[0]] + [REFERENCE[0]]
     crops(prefix, labels, width, height)
     comparable = [r for r in rows if r["method"] != CONVERGENCE[0]]
-    return dict(name=name, env_mode=env_mode, reference_ms=ref_ms, rows=rows, prefix=prefix, paths=paths,
+    degrees = (extra_tables.run_degrees(render, metrics, prefix, scene_args, width, height, mask_exr)
+               if env_mode == "sh" and with_degrees else {})
+    return dict(name=name, env_mode=env_mode, reference_ms=ref_ms, rows=rows, prefix=prefix, paths=paths, degrees=degrees,
                 mask_pixels=int(mask.sum()), device=device,
                 pareto_rmse=pareto(comparable, "rmse_linear_mask"), pareto_flip=pareto(comparable, "flip_mask"))
 
@@ -243,7 +253,8 @@ def main():
     for env_mode in args.env_modes.split(","):
         for index, (name, scene_args, is_default) in enumerate(scenes(args.quick or args.default_only)):
             convergence = is_default and env_mode == "sh" and not (args.quick or args.default_only)
-            results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence))
+            results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence,
+                                     with_degrees=not (args.quick or args.out_dir)))
     with atomic_open(os.path.join(OUT, "results.json")) as out:
         json.dump(dict(width=width, height=height, results=results), out, indent=1)
     with atomic_open(os.path.join(OUT, "results.csv")) as out:
@@ -256,8 +267,13 @@ def main():
     plot(results, args.quick)
     precompute = None if args.quick or args.out_dir else precomputation_cold_warm(width, height)
     if precompute:
-        with open(os.path.join(OUT, "precompute.json"), "w") as out:
+        with atomic_open(os.path.join(OUT, "precompute.json")) as out:
             json.dump(precompute, out, indent=1)
+    pairs = None
+    if not (args.quick or args.out_dir or args.default_only) and os.path.isdir(SHARED):
+        pairs = extra_tables.run_pairs(render, metrics, SHARED, OUT, 320, 240)
+        with atomic_open(os.path.join(OUT, "pairs.json")) as out:
+            json.dump(pairs, out, indent=1)
     temporal = None if args.quick or args.out_dir else temporal_stability(16, 0.5, 320, 240)
     if temporal:
         with atomic_open(os.path.join(OUT, "temporal.json")) as out:
@@ -265,7 +281,7 @@ def main():
     if args.quick or args.out_dir:
         print(open(os.path.join(OUT, "results.csv")).read())
         return smoke_checks(results) if args.quick else 0
-    write_report(results, results[0]["device"], width, height, temporal, precompute)
+    write_report(results, results[0]["device"], width, height, temporal, precompute, pairs)
     return 0
 
 
@@ -305,7 +321,7 @@ def precomputation_cold_warm(width, height):
     return runs
 
 
-def write_report(results, device, width, height, temporal=None, precompute=None):
+def write_report(results, device, width, height, temporal=None, precompute=None, pairs=None):
     lines = ["# Results: run time against error", "",
              f"Generated by `bench/benchmark.py` on {datetime.date.today()} at {width}x{height}, device "
              f"**{device}** (a CPU Vulkan driver on a shared 2-core machine: absolute times are CPU times; "
@@ -334,6 +350,8 @@ def write_report(results, device, width, height, temporal=None, precompute=None)
         lines += ["", f"Pareto front (time against interior-mirror error): RMSE: {', '.join(result['pareto_rmse'])}; "
                   f"FLIP: {', '.join(result['pareto_flip'])}.", "",
                   f"![crops]({'images/' + result['prefix'] + 'crops.png'})", ""]
+        if result.get("degrees"):
+            lines += extra_tables.degree_lines(result["name"], result["degrees"])
         if result["paths"]:
             lines += ["Where ISD's error is largest (LDR-FLIP of ISD against the reference, black 0 to yellow 1):", "",
                       f"![isd error]({'images/' + result['prefix'] + 'isd_flip_error.png'})", ""]
@@ -348,6 +366,8 @@ def write_report(results, device, width, height, temporal=None, precompute=None)
         for label, value in temporal.items():
             lines.append(f"| {label} | {value['mean_change']:.5f} | {value['ratio']:.2f} | {value['temporal_error']:.5f} |")
         lines.append("")
+    if pairs:
+        lines += extra_tables.pair_lines(pairs, 320, 240)
     if precompute:
         cold, warm = precompute["cold"], precompute["warm"]
         lines += ["## One-off precomputation and its caches", "",

@@ -1,0 +1,89 @@
+"""Two side tables of the benchmark (bench/benchmark.py calls them with its own render/metrics):
+
+- other degrees: ISD at L = 7 and 30 against SSAA 4x4 and the plain lookup, each against the
+  SSAA 16x16 reference of *its own* E_L (a different L is a different band-limited envmap, so
+  errors are only comparable within one L);
+- every pair: each shared scene with each shared envmap at a small size, the few methods the
+  targets name (none, SSAA 4x4, adaptive and plain ISD at L = 15), so no pair is left unmeasured.
+"""
+import os
+
+DEGREE_METHODS = [("none", ["--method", "none"], 3), ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 1),
+                  ("isd", ["--method", "isd"], 3), ("isd-plain", ["--method", "isd", "--adaptive", "off"], 3)]
+PAIR_METHODS = DEGREE_METHODS
+
+
+def scene_files(shared):
+    """(name, path) of every glTF/GLB scene under shared/scenes, one per folder."""
+    root = os.path.join(shared, "scenes")
+    for folder in sorted(os.listdir(root)):
+        files = [f for f in sorted(os.listdir(os.path.join(root, folder))) if f.endswith((".gltf", ".glb"))]
+        if files:
+            yield folder, os.path.join(root, folder, files[0])
+
+
+def envmap_files(shared):
+    root = os.path.join(shared, "envmaps")
+    for name in sorted(os.listdir(root)):
+        if name.endswith((".hdr", ".exr")):
+            yield os.path.splitext(name)[0], os.path.join(root, name)
+
+
+def _table(render, metrics, tag, scene_args, methods, width, height, mask_exr):
+    ref_exr, _, ref_ms, _ = render(tag + "ssaa16", scene_args, ["--method", "ssaa", "--ssaa", "16"], 1, width, height)
+    rows = [dict(method="ssaa16", ms=ref_ms)]
+    for label, args, frames in methods:
+        exr, _, ms, _ = render(tag + label, scene_args, args, frames, width, height)
+        m = metrics(ref_exr, exr, mask_exr)
+        rows.append(dict(method=label, ms=ms, rmse=m["rmse_linear"], rmse_mask=m["rmse_linear_mask"],
+                         psnr_mask=m["psnr_tonemapped_mask"]))
+    return rows
+
+
+def run_degrees(render, metrics, prefix, scene_args, width, height, mask_exr, degrees=(7, 30)):
+    results = {}
+    for lmax in degrees:
+        print(f"  other degree: L = {lmax}", flush=True)
+        results[lmax] = _table(render, metrics, f"{prefix}L{lmax}_", scene_args + ["--lmax", str(lmax)],
+                               DEGREE_METHODS, width, height, mask_exr)
+    return results
+
+
+def run_pairs(render, metrics, shared, out, width, height):
+    rows = []
+    scenes, envmaps = list(scene_files(shared)), list(envmap_files(shared))
+    for s, (scene_name, scene_path) in enumerate(scenes):
+        aov = os.path.join(out, f"pair{s}_aov")
+        render(f"pair{s}_mask", ["--scene", scene_path], ["--method", "isd"], 1, width, height, ["--aov", aov])
+        for e, (env_name, env_path) in enumerate(envmaps):
+            print(f"pair {s * len(envmaps) + e + 1}/{len(scenes) * len(envmaps)}: {scene_name} + {env_name}", flush=True)
+            table = _table(render, metrics, f"pair{s}_{e}_", ["--scene", scene_path, "--env", env_path], PAIR_METHODS,
+                           width, height, os.path.join(aov, "interior_mirror.exr"))
+            rows.append(dict(scene=scene_name, envmap=env_name, rows=table))
+    return rows
+
+
+def degree_lines(name, degrees):
+    lines = [f"**{name}**, other degrees (errors against SSAA 16x16 of the same E_L; interior mirror RMSE):", "",
+             "| L | SSAA16 ms | none ms / RMSE | SSAA 4x4 ms / RMSE | ISD adaptive ms / RMSE | ISD plain ms / RMSE |",
+             "|---:|---:|---:|---:|---:|---:|"]
+    for lmax, rows in degrees.items():
+        by = {r["method"]: r for r in rows}
+        cells = [f"{by[m]['ms']:.0f} / {by[m]['rmse_mask']:.4f}" for m in ("none", "ssaa4", "isd", "isd-plain")]
+        lines.append(f"| {lmax} | {by['ssaa16']['ms']:.0f} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
+def pair_lines(pairs, width, height):
+    lines = [f"## Every shared scene with every shared envmap ({width}x{height}, `--env-mode sh`, L = 15)", "",
+             "Interior mirror RMSE against SSAA 16x16, frame ms in brackets. *ISD < SSAA4* says whether adaptive ISD's "
+             "error is below SSAA 4x4's; *speed-up* is SSAA 16x16's time over adaptive ISD's.", "",
+             "| scene | envmap | none | SSAA 4x4 | ISD adaptive | ISD plain | ISD < SSAA4 | speed-up vs SSAA16 |",
+             "|---|---|---:|---:|---:|---:|:---:|---:|"]
+    for pair in pairs:
+        by = {r["method"]: r for r in pair["rows"]}
+        cell = lambda m: f"{by[m]['rmse_mask']:.4f} ({by[m]['ms']:.0f})"
+        lines.append(f"| {pair['scene']} | {pair['envmap']} | {cell('none')} | {cell('ssaa4')} | {cell('isd')} | "
+                     f"{cell('isd-plain')} | {'yes' if by['isd']['rmse_mask'] < by['ssaa4']['rmse_mask'] else 'no'} | "
+                     f"{by['ssaa16']['ms'] / by['isd']['ms']:.1f}x |")
+    return lines + [""]
