@@ -1,7 +1,7 @@
 // `isd soak`: many frames in one process, to show that nothing accumulates. The frames cycle
-// through the methods (none, ssaa 2x2, isd, cubemap, isd+fxaa) and, every --phase-frames frames,
-// the renderer is rebuilt for the next L of 4, 8, 15 (new band-limited envmap, table, generated
-// shader, cube map), the way a benchmark sweep uses it. After each phase the resident set
+// through the methods (none, ssaa 2x2, adaptive isd, cubemap, isd+fxaa) and, every --phase-frames
+// frames, the renderer is rebuilt for the next L of 4, 8, 15 (E_L, tables, generated shaders, cube
+// map, all through app::precompute as `isd render` prepares them), the way a benchmark sweep uses it. After each phase the resident set
 // (VmRSS) and the device memory the project holds (gpu::liveDeviceMemoryBytes, every allocation
 // it makes) are sampled. The first full L cycle is warm-up (caches, driver pools, allocator
 // arenas); afterwards device memory must return to the same figure for the same L and RSS may
@@ -13,16 +13,14 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "app/precompute.h"
 #include "app/process_memory.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
 #include "gpu/memory_budget.h"
 #include "io/atomic_file.h"
-#include "render/band_limited_env.h"
 #include "render/camera_setup.h"
-#include "render/envmap_sampling.h"
-#include "render/isd_table.h"
 #include "render/renderer.h"
 
 namespace isd::app {
@@ -109,15 +107,18 @@ int runSoak(const Words& words) {
     const int lmax = kDegrees[phase % std::size(kDegrees)];
     PhaseSample sample{phase, lmax, 0, 0, 0, 0, 0};
     {
-      const render::BandLimitedEnv env = render::makeBandLimitedEnv(inputs.envmap, lmax, sh::kDefaultWindow);
+      // What `isd render` prepares (app/precompute.h): E_L, cube map, adaptive ISD with its buckets.
+      PrecomputeOptions choices;
+      choices.lmax = lmax;
+      choices.cubemap = true;
+      choices.isd = true;
       render::RenderSettings settings;
       settings.width = width;
       settings.height = height;
       settings.irradiance_sh = inputs.irradiance_sh;
       settings.fxaa = true;
-      settings.isd = render::makeIsdSetup(lmax, env.coefficients, render::IsdVariant::kGenerated, nullptr);
-      settings.cubemap = render::bakeCube(64, [&](glm::vec3 d) { return render::evaluateShAt(env.coefficients, d); });
-      render::Renderer renderer(context, inputs.scene, env.image, settings);
+      const Precomputed pre = precompute(choices, inputs.envmap, inputs.scene, settings);
+      render::Renderer renderer(context, inputs.scene, pre.shadingEnvmap(inputs.envmap), settings);
       for (int i = 0; i < phase_frames && done < frames; ++i, ++done) (void)renderer.render(frame, requestFor(done));
       context.checkValidation("soak frames");
       sample.rss_in_phase = residentBytes();
