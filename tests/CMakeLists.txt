@@ -1,9 +1,16 @@
 include(GoogleTest)
 
 # Every test binary gets the shared assets path; a test that needs a missing asset skips with a
-# message (GTEST_SKIP), never passes silently.
+# message (GTEST_SKIP), never passes silently. VULKAN labels its tests `vulkan` (they create a
+# Vulkan device; scripts/sanitize.sh runs them without LeakSanitizer, see there).
 function(isd_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "VULKAN" "" "SOURCES;LIBS" ${ARGN})
+  # One value per property: gtest discovery flattens list values (an ENVIRONMENT of two
+  # variables silently lost the second), hence ISD_VALIDATION_FATAL alone (it implies validation).
+  set(properties ENVIRONMENT ISD_VALIDATION_FATAL=1)
+  if(T_VULKAN)
+    list(APPEND properties LABELS vulkan)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
@@ -12,7 +19,7 @@ function(isd_add_test name)
     ISD_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ISD_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1")
+    PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(io)

@@ -84,7 +84,9 @@ int deviceTypeRank(VkPhysicalDeviceType type) {
 
 Context::Context(const ContextOptions& options) : quiet_(options.quiet) {
 #ifdef NDEBUG
-  bool want_validation = options.force_validation || envFlag("ISD_VALIDATION");
+  // Fatal validation implies validation: a single variable is what ctest's gtest discovery can pass.
+  bool want_validation =
+      options.force_validation || envFlag("ISD_VALIDATION") || envFlag("ISD_VALIDATION_FATAL");
 #else
   bool want_validation = true;
 #endif

@@ -2,8 +2,9 @@
 // Headless unless ContextOptions asks for window-system extensions (the viewer does). Device choice prefers discrete, then
 // integrated, virtual and finally CPU (lavapipe) devices, optionally filtered by a name substring.
 // Validation layers (with synchronization validation) are on in debug builds and when
-// ISD_VALIDATION=1; every message is printed and counted, and with ISD_VALIDATION_FATAL=1 a
-// message makes checkValidation() throw, which is how tests fail on validation errors.
+// ISD_VALIDATION=1; every message is printed and counted, and with ISD_VALIDATION_FATAL=1 (which
+// also turns them on) a message makes checkValidation() throw, which is how tests fail on
+// validation errors.
 #pragma once
 
 #include <atomic>

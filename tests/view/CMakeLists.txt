@@ -9,7 +9,7 @@ add_dependencies(isd_view_tests isd)
 add_test(NAME ViewNoDisplay COMMAND isd_view_tests --gtest_filter=ViewNoDisplay.*)
 add_test(NAME ViewUnderXvfb COMMAND isd_view_tests --require-xvfb --gtest_filter=*ViewUnderXvfb*)
 set_tests_properties(ViewNoDisplay ViewUnderXvfb PROPERTIES
-  ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1" TIMEOUT 600)
+  ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1" TIMEOUT 600 LABELS vulkan)
 set_tests_properties(ViewUnderXvfb PROPERTIES SKIP_RETURN_CODE 77)
 
 # The display-free parts (camera, split composition): ordinary unit tests.
