@@ -160,7 +160,9 @@ def plot(results, quick):
             ax.annotate(r["method"].replace("ssaa", ""), (r["ms"], r[key]), fontsize=7)
         for r in rows:
             if not r["method"].startswith("ssaa"):
-                ax.plot(r["ms"], r[key], "s", label=r["method"])
+                # Adaptive ISD (the default isd) stands out; everything else is a square.
+                style = dict(marker="*", markersize=11, color="black") if r["method"] == "isd15" else dict(marker="s")
+                ax.plot(r["ms"], r[key], linestyle="none", label=r["method"], **style)
         ax.set_xscale("log")
         ax.set_xlabel("frame time (ms, log)")
         ax.set_ylabel("mean FLIP, interior mirror" if key == "flip_mask" else "RMSE, interior mirror")

@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <atomic>
+#include <fstream>
 #include <string>
 
 #include <unistd.h>
@@ -55,6 +56,20 @@ void writeFileAtomically(const std::filesystem::path& path,
   if (error) {
     remove_temp();
     writeError(path, "cannot move the finished file into place: " + error.message());
+  }
+}
+
+bool writeBytesAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
+  try {
+    writeFileAtomically(path, [&](const std::filesystem::path& temp_path) {
+      std::ofstream out(temp_path, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+      out.close();
+      if (!out) throw Error(ExitCode::kFileAccess, "cannot write " + temp_path.string());
+    });
+    return true;
+  } catch (const Error&) {
+    return false;
   }
 }
 

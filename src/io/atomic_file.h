@@ -4,7 +4,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace isd::io {
 
@@ -14,5 +16,9 @@ namespace isd::io {
 // and message.
 void writeFileAtomically(const std::filesystem::path& path,
                          const std::function<void(const std::filesystem::path& temp_path)>& write_to);
+
+// `bytes` to `path` through writeFileAtomically; false instead of an exception on failure (for
+// caches, where a write that fails only costs the next run a rebuild).
+bool writeBytesAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes);
 
 }  // namespace isd::io

@@ -114,16 +114,7 @@ bool writeCacheBlob(const std::filesystem::path& path, const std::string& kind, 
   w.put<uint64_t>(payload.size());
   w.put<uint64_t>(sh::fnv1a64(payload.data(), payload.size()));
   w.bytes.insert(w.bytes.end(), payload.begin(), payload.end());
-  try {
-    io::writeFileAtomically(path, [&](const std::filesystem::path& temporary) {
-      std::ofstream out(temporary, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(w.bytes.data()), static_cast<std::streamsize>(w.bytes.size()));
-      if (!out) throw std::runtime_error("write failed");
-    });
-  } catch (const std::exception&) {
-    return false;  // a cache that cannot be written only costs the next run a rebuild
-  }
-  return true;
+  return io::writeBytesAtomically(path, w.bytes);
 }
 
 std::optional<std::vector<uint8_t>> readCacheBlob(const std::filesystem::path& path, const std::string& kind) {

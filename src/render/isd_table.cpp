@@ -25,22 +25,6 @@ std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
   }
 }
 
-// A unique temporary per process and call (io::writeFileAtomically): concurrent processes
-// building the same table (ctest -j) must not write into one shared ".tmp" file.
-bool writeBytesAtomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
-  try {
-    io::writeFileAtomically(path, [&](const std::filesystem::path& temp_path) {
-      std::ofstream out(temp_path, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-      out.close();
-      if (!out) throw Error(ExitCode::kFileAccess, "cannot write " + temp_path.string());
-    });
-    return true;
-  } catch (const Error&) {
-    return false;
-  }
-}
-
 }  // namespace
 
 IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, IsdTableTiming* timing) {
@@ -61,7 +45,7 @@ IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant var
   if (!table) {
     table = sh::buildDecompositionTable(params);
     if (how.empty()) how = "built";
-    if (!writeBytesAtomically(cache_file, sh::serializeTable(*table))) how += " (could not write the cache)";
+    if (!io::writeBytesAtomically(cache_file, sh::serializeTable(*table))) how += " (could not write the cache)";
   }
 
   IsdSetup setup;

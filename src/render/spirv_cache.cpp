@@ -67,18 +67,7 @@ std::optional<std::vector<uint32_t>> readSpirvCache(const std::filesystem::path&
 }
 
 bool writeSpirvCache(const std::filesystem::path& path, uint64_t key, const std::vector<uint32_t>& spirv) {
-  const std::vector<uint8_t> bytes = sealSpirv(key, spirv);
-  try {
-    io::writeFileAtomically(path, [&](const std::filesystem::path& temp_path) {
-      std::ofstream out(temp_path, std::ios::binary);
-      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-      out.close();
-      if (!out) throw Error(ExitCode::kFileAccess, "cannot write " + temp_path.string());
-    });
-    return true;
-  } catch (const Error&) {
-    return false;
-  }
+  return io::writeBytesAtomically(path, sealSpirv(key, spirv));
 }
 
 }  // namespace isd::render
