@@ -246,8 +246,8 @@ def main():
     global DOCS, OUT
     if args.out_dir:
         OUT = DOCS = os.path.abspath(args.out_dir)
-    if args.quick:  # the smoke run writes nothing into the source tree
-        DOCS = OUT
+    if args.quick:  # the smoke run writes nothing into the source tree, nor over a full run's data
+        OUT = DOCS = os.path.join(os.path.dirname(OUT), "bench-quick") if not args.out_dir else OUT
     methods = [m for m in METHODS if not args.quick or m[0] in QUICK_METHODS]
     os.makedirs(OUT, exist_ok=True)
     os.makedirs(os.path.join(DOCS, "images"), exist_ok=True)
@@ -329,8 +329,11 @@ def write_report(results, device, width, height, temporal=None, precompute=None,
              f"**{device}** (a CPU Vulkan driver on a shared 2-core machine: absolute times are CPU times; "
              "same-run ratios are the figures to read). With `--env-mode sh` every method sees the same "
              "Hann-windowed E_15, so the comparison isolates filtering (the paper's setting); with "
-             "`--env-mode full` the full envmap is sampled and the reference is SSAA 16x16 of it (ISD, "
-             "an SH method, is left out there). Errors are against SSAA 16x16 (box filter); *mirror* "
+             "`--env-mode full` the full envmap is sampled and the reference is SSAA 16x16 of it; there "
+             "`isd15` is the full-frequency hybrid (ISD of E_L plus the footprint-filtered residual) and "
+             "`isd15-sh` SH-only ISD judged against the full-frequency reference. `isd15` is adaptive ISD "
+             "(the default), `isd15-plain` plain ISD on every mirror pixel, `isd15-bands` adaptive with the "
+             "delta and dropped-band paths only. Errors are against SSAA 16x16 (box filter); *mirror* "
              "columns are interior mirror pixels (pixel and its 8 neighbours on the same mirror surface). "
              "FLIP is NVIDIA's LDR-FLIP (flip-evaluator 1.7, 67 ppd) on the tonemapped PNGs; RMSE is "
              "linear HDR; PSNR is after the fixed tonemap. Times are medians of several frames (1 frame "
