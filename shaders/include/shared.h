@@ -161,7 +161,6 @@ ISD_CONST(int, kBindingResidualDy, 2);          // dr/dy
 ISD_CONST(int, kBindingResidualAlbedo, 3);
 ISD_CONST(int, kBindingResidualMap, 4);         // sampler2D: E - E_L, equirect, mip-mapped
 ISD_CONST(int, kBindingResidualOutput, 5);      // read-write: the ISD result, residual added
-ISD_CONST(int, kBindingResidualPosition, 6);    // G-buffer position (w = surface id)
 
 ISD_STRUCT(ResidualPush) {
   vec4 map;  // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level

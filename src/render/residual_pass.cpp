@@ -58,14 +58,13 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
                         static_cast<float>(levels.size() - 1), 0.0f, 0.0f);
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const std::array<VkDescriptorSetLayoutBinding, 7> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
       computeBinding(shared::kBindingResidualReflection, storage),
       computeBinding(shared::kBindingResidualDx, storage),
       computeBinding(shared::kBindingResidualDy, storage),
       computeBinding(shared::kBindingResidualAlbedo, storage),
       computeBinding(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER),
       computeBinding(shared::kBindingResidualOutput, storage),
-      computeBinding(shared::kBindingResidualPosition, storage),
   }};
   pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -77,7 +76,6 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
   set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
   set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
-  set.writeImage(shared::kBindingResidualPosition, storage, gbuffer.position().view(), general);
 }
 
 void ResidualPass::record(VkCommandBuffer cmd) const {
