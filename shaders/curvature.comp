@@ -8,6 +8,13 @@
 // crease) and their depth jumps agree within a factor of 2 (second-order accurate on smooth
 // surfaces); else the one-sided difference with the smaller depth jump; if neither neighbour
 // qualifies, that axis contributes nothing (the kernel degenerates towards the delta).
+//
+// Kernel centre: the mean reflected direction over the pixel box, not the centre's. With the
+// second differences r_xx, r_yy of the neighbours' reflected directions (central case only), the
+// box mean of r(x, y) ~ r + J (x, y) + (r_xx x^2 + 2 r_xy x y + r_yy y^2) / 2 is
+// r + (r_xx + r_yy) / 24 (E[x^2] = 1/12 over a unit box; docs/method.md "Kernel centre"). Where the
+// reflection bends across the pixel (a ripple crest seen at a grazing angle) this moves the kernel
+// by a good part of its width.
 #include "shared.h"
 #include "footprint.glsl"
 
@@ -31,8 +38,11 @@ layout(push_constant) uniform Push { CurvaturePush push; };
 struct AxisDifference {
   vec3 dp;
   vec3 dn;
+  vec3 reflected_second;  // r(+step) + r(-step) - 2 r, zero unless both neighbours qualify
   bool usable;
 };
+
+vec3 reflectedAt(vec3 position, vec3 normal) { return reflect(normalize(position - u.eye.xyz), normal); }
 
 bool sameSurface(ivec2 pixel, float surface_id, vec3 normal, out vec4 position, out vec3 neighbour_normal) {
   if (any(lessThan(pixel, ivec2(0))) || any(greaterThanEqual(pixel, u.size_mode.xy))) return false;
@@ -41,7 +51,7 @@ bool sameSurface(ivec2 pixel, float surface_id, vec3 normal, out vec4 position, 
   return position.w == surface_id && dot(normal, neighbour_normal) >= kCreaseCosine;
 }
 
-AxisDifference axisDifference(ivec2 pixel, ivec2 step, vec4 position, vec3 normal, float depth) {
+AxisDifference axisDifference(ivec2 pixel, ivec2 step, vec4 position, vec3 normal, float depth, vec3 reflected) {
   vec4 p_plus, p_minus;
   vec3 n_plus, n_minus;
   bool plus_ok = sameSurface(pixel + step, position.w, normal, p_plus, n_plus);
@@ -50,9 +60,11 @@ AxisDifference axisDifference(ivec2 pixel, ivec2 step, vec4 position, vec3 norma
   float jump_minus = minus_ok ? abs(length(p_minus.xyz - u.eye.xyz) - depth) : 0.0;
   AxisDifference d;
   d.usable = plus_ok || minus_ok;
+  d.reflected_second = vec3(0.0);
   if (plus_ok && minus_ok && max(jump_plus, jump_minus) <= 2.0 * min(jump_plus, jump_minus) + 1e-7 * depth) {
     d.dp = 0.5 * (p_plus.xyz - p_minus.xyz);
     d.dn = 0.5 * (n_plus - n_minus);
+    d.reflected_second = reflectedAt(p_plus.xyz, n_plus) + reflectedAt(p_minus.xyz, n_minus) - 2.0 * reflected;
   } else if (plus_ok && (!minus_ok || jump_plus <= jump_minus)) {
     d.dp = p_plus.xyz - position.xyz;
     d.dn = n_plus - normal;
@@ -88,11 +100,14 @@ void main() {
   vec3 view = (position.xyz - u.eye.xyz) / depth;
   vec3 reflected = normalize(reflect(view, normal));
 
-  AxisDifference along_x = axisDifference(pixel, ivec2(1, 0), position, normal, depth);
-  AxisDifference along_y = axisDifference(pixel, ivec2(0, 1), position, normal, depth);
+  AxisDifference along_x = axisDifference(pixel, ivec2(1, 0), position, normal, depth, reflected);
+  AxisDifference along_y = axisDifference(pixel, ivec2(0, 1), position, normal, depth, reflected);
   vec3 dr_dx = along_x.usable ? reflectionDifferential(view, normal, along_x.dp, along_x.dn, depth) : vec3(0.0);
   vec3 dr_dy = along_y.usable ? reflectionDifferential(view, normal, along_y.dp, along_y.dn, depth) : vec3(0.0);
+  vec3 centre = boxMeanDirection(reflected, along_x.reflected_second, along_y.reflected_second, kPixelFilterVariance);
   Footprint f = footprintFromJacobian(reflected, dr_dx, dr_dy, kPixelFilterVariance);
+  f.major_axis = axisOrthogonalTo(centre, f.major_axis);
+  reflected = centre;
 
   imageStore(kernel_axis, pixel, vec4(reflected, f.sigma_major));
   imageStore(kernel_major, pixel, vec4(f.major_axis, f.sigma_minor));

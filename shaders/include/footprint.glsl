@@ -50,4 +50,24 @@ Footprint footprintFromJacobian(vec3 r, vec3 dr_dx, vec3 dr_dy, float pixel_vari
   return f;
 }
 
+// The mean of r over the pixel filter, to second order: r + s^2 (r_xx + r_yy) / 2, from the
+// second differences of the reflected direction (one pixel apart); r itself where they are
+// missing or not finite.
+vec3 boxMeanDirection(vec3 r, vec3 r_xx, vec3 r_yy, float pixel_variance) {
+  vec3 mean = r + 0.5 * pixel_variance * (r_xx + r_yy);
+  float len = length(mean);
+  return (isnan(len) || isinf(len) || len < 0.5) ? r : mean / len;
+}
+
+// `axis` made orthogonal to the unit vector `centre` (the kernel frame moves with the centre); an
+// arbitrary tangent where it is parallel.
+vec3 axisOrthogonalTo(vec3 centre, vec3 axis) {
+  vec3 t = axis - dot(axis, centre) * centre;
+  float len = length(t);
+  if (len > 1e-6 && !isnan(len)) return t / len;
+  vec3 t0, b0;
+  tangentBasis(centre, t0, b0);
+  return t0;
+}
+
 #endif

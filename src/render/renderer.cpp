@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/interior_mask.h"
 #include "render/memory_estimate.h"
 
 namespace isd::render {
@@ -236,27 +237,17 @@ KernelImages Renderer::readKernelImages() {
   std::vector<float> axis = fetch(curvature_->kernelAxis()), major = fetch(curvature_->kernelMajor());
   std::vector<float> dndx = fetch(curvature_->normalDx()), dndy = fetch(curvature_->normalDy());
   std::vector<float> position = fetch(gbuffer_->position());
-  KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h)};
+  KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), {}, {}};
   // The curvature pass writes mirror pixels only; elsewhere the other images are undefined.
   for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
     if (axis[4 * i] == 0.0f && axis[4 * i + 1] == 0.0f && axis[4 * i + 2] == 0.0f)
       for (std::vector<float>* image : {&major, &dndx, &dndy})
         for (int c = 0; c < 4; ++c) (*image)[4 * i + c] = 0.0f;
-  auto is_mirror = [&](int x, int y) {
-    size_t i = static_cast<size_t>(y) * w + x;
-    return axis[4 * i] != 0.0f || axis[4 * i + 1] != 0.0f || axis[4 * i + 2] != 0.0f;
-  };
-  for (int y = 1; y + 1 < h; ++y)
-    for (int x = 1; x + 1 < w; ++x) {
-      const float surface = position[4 * (static_cast<size_t>(y) * w + x) + 3];
-      bool interior = is_mirror(x, y);
-      for (int dy = -1; dy <= 1 && interior; ++dy)
-        for (int dx = -1; dx <= 1 && interior; ++dx)
-          interior = is_mirror(x + dx, y + dy) &&
-                     position[4 * (static_cast<size_t>(y + dy) * w + x + dx) + 3] == surface;
-      if (interior)
-        for (int c = 0; c < 3; ++c) *(images.interior_mirror.at(x, y) + c) = 1.0f;
-    }
+  std::vector<bool> mirror(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < mirror.size(); ++i) mirror[i] = axis[4 * i] != 0.0f || axis[4 * i + 1] != 0.0f || axis[4 * i + 2] != 0.0f;
+  InteriorMasks masks = computeInteriorMasks(w, h, position, fetch(gbuffer_->normal()), mirror);
+  images.interior_mirror = std::move(masks.continuous);
+  images.interior_same_surface = std::move(masks.same_surface);
   for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
       images.reflected.texels[3 * i + c] = axis[4 * i + c];

@@ -93,9 +93,12 @@ struct KernelImages {
   ImageRGB sigmas;       // (sigma_major, sigma_minor, sigma_minor / sigma_major), radians
   ImageRGB normal_dx;    // dn/dx
   ImageRGB normal_dy;    // dn/dy
-  // 1 where the pixel and its 8 neighbours are all mirror pixels of the same surface (where ISD
-  // filters reflections rather than geometric edges), else 0.
+  // 1 on interior mirror pixels (render/interior_mask.h): one smooth, visible sheet of one mirror
+  // surface in the 3x3 neighbourhood, where ISD filters reflections rather than geometric edges.
   ImageRGB interior_mirror;
+  // 1 where the 3x3 neighbourhood has one surface id only (the looser, earlier definition, which
+  // counts a mesh's self-occlusion and creases as interior), for comparison.
+  ImageRGB interior_same_surface;
 };
 
 class Renderer {

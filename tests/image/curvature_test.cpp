@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "image/render_fixture.h"
@@ -63,7 +64,12 @@ render::IsdSetup kernelOnlySetup() {
   return setup;
 }
 
-TEST(Curvature, MirrorSphereMatchesClosedForm) {
+struct RenderedSphere {
+  render::CameraFrame frame;
+  render::KernelImages kernel;
+};
+
+RenderedSphere renderMirrorSphere() {
   scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 192, 384, glm::vec3(1.0f));
   scene::Camera camera;
   camera.eye = glm::vec3(0.3f, 0.5f, 4.0f);
@@ -78,17 +84,27 @@ TEST(Curvature, MirrorSphereMatchesClosedForm) {
   render::FrameRequest request;
   request.method = render::Method::kIsd;
   renderer.render(frame, request);
-  render::KernelImages kernel = renderer.readKernelImages();
+  return {frame, renderer.readKernelImages()};
+}
+
+bool neighbourhoodOnSphere(const render::CameraFrame& frame, int x, int y, int radius) {
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx)
+      if (!traceSphere(frame, x + dx + 0.5, y + dy + 0.5).hit) return false;
+  return true;
+}
+
+TEST(Curvature, MirrorSphereMatchesClosedForm) {
+  const RenderedSphere rendered = renderMirrorSphere();
+  const render::CameraFrame& frame = rendered.frame;
+  const render::KernelImages& kernel = rendered.kernel;
 
   std::vector<double> sigma_errors, normal_errors;
   double worst_sigma = 0.0, worst_normal = 0.0;
   const double h = 1e-3;  // sub-pixel step for the oracle's differences
   for (int y = 2; y < kSize - 2; ++y)
     for (int x = 2; x < kSize - 2; ++x) {
-      bool interior = true;
-      for (int dy = -2; dy <= 2 && interior; ++dy)
-        for (int dx = -2; dx <= 2 && interior; ++dx) interior = traceSphere(frame, x + dx + 0.5, y + dy + 0.5).hit;
-      if (!interior) continue;
+      if (!neighbourhoodOnSphere(frame, x, y, 2)) continue;
       SphereHit centre = traceSphere(frame, x + 0.5, y + 0.5);
       glm::dvec3 view = glm::normalize(centre.p - glm::dvec3(frame.eye));
       if (-glm::dot(view, centre.n) < 0.35) continue;  // within ~70 degrees of grazing
@@ -123,6 +139,57 @@ TEST(Curvature, MirrorSphereMatchesClosedForm) {
   EXPECT_LT(worst_normal, 0.05) << "worst relative dn/dx error";
   std::printf("curvature vs closed form: sigma median %.2e worst %.2e; dn/dx median %.2e worst %.2e (%zu px)\n",
               median(sigma_errors), worst_sigma, median(normal_errors), worst_normal, sigma_errors.size());
+}
+
+// The kernel centre is the mean reflected direction over the pixel box (curvature.comp), which
+// the oracle integrates with 32 x 32 analytic rays per pixel. Near the silhouette, where the
+// reflection bends across a pixel, the centre ray is off that mean by milliradians; the kernel
+// centre must remove at least half of that offset. Measured: it removes two thirds (1.57e-3 ->
+// 5.3e-4 rad on average); the same second-order formula on the true sphere's rays removes nine
+// tenths (1.7e-4), so the rest is the tessellated sphere's G-buffer, not the formula.
+TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
+  const RenderedSphere rendered = renderMirrorSphere();
+  constexpr int kRays = 32;
+  double ideal_sum = 0.0, centre_offset_sum = 0.0, kernel_offset_sum = 0.0, worst_kernel_offset = 0.0;
+  size_t bent = 0;
+  for (int y = 1; y < kSize - 1; ++y)
+    for (int x = 1; x < kSize - 1; ++x) {
+      // The 3x3 neighbours on the sphere (the curvature pass's central differences) and the
+      // whole pixel box on it too.
+      if (!neighbourhoodOnSphere(rendered.frame, x, y, 1)) continue;
+      glm::dvec3 mean(0.0);
+      bool covered = true;
+      for (int j = 0; j < kRays && covered; ++j)
+        for (int i = 0; i < kRays && covered; ++i) {
+          SphereHit hit = traceSphere(rendered.frame, x + (i + 0.5) / kRays, y + (j + 0.5) / kRays);
+          covered = hit.hit;
+          mean += hit.r;
+        }
+      if (!covered) continue;
+      mean = glm::normalize(mean);
+      const glm::dvec3 centre = traceSphere(rendered.frame, x + 0.5, y + 0.5).r;
+      const float* k = rendered.kernel.reflected.at(x, y);
+      // The same second-order centre from the true sphere's rays one pixel apart: what the
+      // curvature pass would give without tessellation and float G-buffer positions.
+      glm::dvec3 ideal = centre;
+      for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        ideal += (traceSphere(rendered.frame, x + dx + 0.5, y + dy + 0.5).r - centre) / 24.0;
+
+      const double centre_offset = std::acos(std::min(1.0, glm::dot(centre, mean)));
+      const double kernel_offset = std::acos(std::min(1.0, glm::dot(glm::normalize(glm::dvec3(k[0], k[1], k[2])), mean)));
+      worst_kernel_offset = std::max(worst_kernel_offset, kernel_offset);
+      if (centre_offset < 1e-3) continue;
+      ++bent;
+      ideal_sum += std::acos(std::min(1.0, glm::dot(glm::normalize(ideal), mean)));
+      centre_offset_sum += centre_offset;
+      kernel_offset_sum += kernel_offset;
+    }
+  std::printf("kernel centre vs box mean of r: %zu pixels bent by > 1 mrad, mean offset of the centre ray %.2e rad, "
+              "of the kernel centre %.2e rad (of the analytic sphere's second-order centre %.2e rad); worst kernel "
+              "offset %.2e rad\n",
+              bent, centre_offset_sum / bent, kernel_offset_sum / bent, ideal_sum / bent, worst_kernel_offset);
+  ASSERT_GT(bent, 100u) << "the silhouette band should bend the reflection across many pixels";
+  EXPECT_LT(kernel_offset_sum, 0.5 * centre_offset_sum) << "the kernel centre should remove most of the offset";
 }
 
 }  // namespace
