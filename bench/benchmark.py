@@ -79,6 +79,12 @@ def render(tag, scene_args, method_args, frames, width, height, extra=()):
     return exr, png, ms, text
 
 
+def gbuffer_timestamp_ms(text):
+    """The G-buffer render passes' time by Vulkan timestamps (summed over SSAA samples) from `isd render`'s log."""
+    found = re.search(r"Vulkan timestamps ([0-9.]+)\]", text) or re.search(r"G-buffer passes ([0-9.]+) ms by Vulkan", text)
+    return float(found.group(1)) if found else float("nan")
+
+
 def metrics(reference_exr, exr, mask_exr):
     out = subprocess.run([ISD, "metrics", "--reference", reference_exr, "--image", exr, "--mask", mask_exr],
                          check=True, capture_output=True, text=True).stdout
@@ -126,7 +132,8 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
                                     width, height)
         m = metrics(ref_exr, exr, mask_exr)
         flip_all, flip_mask, error_map = flip(ref_png, png, mask)
-        rows.append(dict(method=label, ms=ms, flip=flip_all, flip_mask=flip_mask, **m))
+        rows.append(dict(method=label, ms=ms, gbuffer_timestamp_ms=gbuffer_timestamp_ms(text), flip=flip_all,
+                         flip_mask=flip_mask, **m))
         if label.startswith("isd15"):
             paths[label] = re.search(r"ISD paths: (.*)", text).group(1)
         if label == "isd15":
@@ -228,6 +235,10 @@ def smoke_checks(results):
                 failures.append(f"{result['env_mode']}: adaptive ISD's interior RMSE is more than 5% above plain ISD's")
             if not adaptive["ms"] < plain["ms"]:
                 failures.append(f"{result['env_mode']}: adaptive ISD is not faster than plain ISD")
+        for row in result["rows"]:  # a timestamp interval lies inside its fence-timed submission
+            ts = row.get("gbuffer_timestamp_ms", float("nan"))
+            if not np.isnan(ts) and not 0.0 < ts <= 1.01 * row["ms"] + 0.05:
+                failures.append(f"{result['env_mode']} {row['method']}: G-buffer timestamps {ts} ms outside (0, frame {row['ms']} ms]")
     for failure in failures:
         print("FAILED: " + failure)
     print("benchmark smoke checks: " + ("failed" if failures else "passed"))
@@ -260,10 +271,12 @@ def main():
     with atomic_open(os.path.join(OUT, "results.json")) as out:
         json.dump(dict(width=width, height=height, results=results), out, indent=1)
     with atomic_open(os.path.join(OUT, "results.csv")) as out:
-        out.write("scene,env_mode,method,frame_ms,rmse_all,rmse_mirror,psnr_all,psnr_mirror,flip_all,flip_mirror\n")
+        out.write("scene,env_mode,method,frame_ms,gbuffer_timestamp_ms,rmse_all,rmse_mirror,psnr_all,psnr_mirror,flip_all,"
+                  "flip_mirror\n")
         for r in results:
             for row in r["rows"]:
-                out.write(f"{r['name']},{r['env_mode']},{row['method']},{row['ms']:.2f},{row['rmse_linear']:.6g},"
+                out.write(f"{r['name']},{r['env_mode']},{row['method']},{row['ms']:.2f},{row['gbuffer_timestamp_ms']:.2f},"
+                          f"{row['rmse_linear']:.6g},"
                           f"{row['rmse_linear_mask']:.6g},{row['psnr_tonemapped']:.4g},{row['psnr_tonemapped_mask']:.4g},"
                           f"{row['flip']:.5g},{row['flip_mask']:.5g}\n")
     plot(results, args.quick)
@@ -334,10 +347,13 @@ def write_report(results, device, width, height, temporal=None, precompute=None,
              "`isd15-sh` SH-only ISD judged against the full-frequency reference. `isd15` is adaptive ISD "
              "(the default), `isd15-plain` plain ISD on every mirror pixel, `isd15-bands` adaptive with the "
              "delta and dropped-band paths only. Errors are against SSAA 16x16 (box filter); *mirror* "
-             "columns are interior mirror pixels (pixel and its 8 neighbours on the same mirror surface). "
+             "columns are interior mirror pixels (pixel and its 8 neighbours one smooth, visible sheet of one "
+             "mirror surface: same surface id, no crease, no self-occlusion; src/render/interior_mask.h). "
              "FLIP is NVIDIA's LDR-FLIP (flip-evaluator 1.7, 67 ppd) on the tonemapped PNGs; RMSE is "
              "linear HDR; PSNR is after the fixed tonemap. Times are medians of several frames (1 frame "
-             "for SSAA 8x8 and above) and include every pass of the method (G-buffer included).", "",
+             "for SSAA 8x8 and above) and include every pass of the method (G-buffer included); compute passes are "
+             "fence-timed (lavapipe's compute timestamps read near zero), and the *G-buffer* column is the graphics "
+             "work alone by Vulkan timestamps (all N x N G-buffer passes of an SSAA frame).", "",
              "![time against error](images/time_vs_error.png)", ""]
     for result in results:
         ref = result["reference_ms"]
@@ -346,10 +362,12 @@ def write_report(results, device, width, height, temporal=None, precompute=None,
         for label, text in sorted(result["paths"].items()):
             lines += [f"- {label}: {text}"]
         lines += ["",
-                  "| method | frame ms | / SSAA16 time | RMSE all | RMSE mirror | PSNR all dB | PSNR mirror dB | FLIP all | FLIP mirror |",
-                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+                  "| method | frame ms | G-buffer ms (timestamps) | / SSAA16 time | RMSE all | RMSE mirror | PSNR all dB | "
+                  "PSNR mirror dB | FLIP all | FLIP mirror |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for row in result["rows"]:
-            lines.append(f"| {row['method']} | {row['ms']:.1f} | {row['ms'] / ref:.3f} | {row['rmse_linear']:.5f} | "
+            lines.append(f"| {row['method']} | {row['ms']:.1f} | {row.get('gbuffer_timestamp_ms', float('nan')):.1f} | "
+                         f"{row['ms'] / ref:.3f} | {row['rmse_linear']:.5f} | "
                          f"{row['rmse_linear_mask']:.5f} | {row['psnr_tonemapped']:.2f} | {row['psnr_tonemapped_mask']:.2f} | "
                          f"{row['flip']:.4f} | {row['flip_mask']:.4f} |")
         lines += ["", f"Pareto front (time against interior-mirror error): RMSE: {', '.join(result['pareto_rmse'])}; "

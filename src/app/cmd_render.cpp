@@ -265,10 +265,11 @@ int runRender(const Words& words) {
   std::printf("rendered %dx%d, method %s: load %.1f ms, GPU setup %.1f ms, frame %.1f ms%s", width, height,
               methodName(request).c_str(), load_ms, setup_ms, median.frame_ms, frames > 1 ? " (median)" : "");
   if (request.method == render::Method::kSsaa)
-    std::printf(" (%d samples)\n", request.ssaa * request.ssaa);
+    std::printf(" (%d samples; G-buffer passes %.1f ms by Vulkan timestamps)\n", request.ssaa * request.ssaa,
+                median.gbuffer_timestamp_ms);
   else
-    std::printf(" (G-buffer %.1f, shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
-                median.shade_ms, median.curvature_ms, median.isd_ms,
+    std::printf(" (G-buffer %.1f [Vulkan timestamps %.1f], shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
+                median.gbuffer_timestamp_ms, median.shade_ms, median.curvature_ms, median.isd_ms,
                 settings.residual ? (" incl. residual " + std::to_string(median.residual_ms).substr(0, 5)).c_str() : "",
                 median.fxaa_ms);
   if (settings.isd && !settings.adaptive_paths)

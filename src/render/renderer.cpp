@@ -43,6 +43,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   uniforms_ = gpu::Buffer(context, sizeof(shared::ShadeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                           gpu::Buffer::Memory::kHostVisible);
   gbuffer_ = std::make_unique<GbufferPass>(context, scene_, width, height);
+  timestamps_ = std::make_unique<gpu::TimestampQueries>(context, kMaxSsaa * kMaxSsaa);
   lists_ = std::make_unique<PixelLists>(context, width, height);
   shade_ = std::make_unique<ShadePass>(context, *gbuffer_, uniforms_, envmap_, output_, *lists_);
   if (settings.fxaa) fxaa_ = std::make_unique<FxaaPass>(context, output_, settings.exposure);
@@ -111,13 +112,19 @@ glm::vec2 ssaaOffset(int i, int j, int n) {
   return glm::vec2((i + 0.5f) / n - 0.5f, (j + 0.5f) / n - 0.5f);
 }
 
+void Renderer::recordGbuffer(VkCommandBuffer cmd, const shared::GbufferPush& push, uint32_t sample) const {
+  timestamps_->recordBegin(cmd, sample);
+  gbuffer_->record(cmd, push);
+  timestamps_->recordEnd(cmd, sample);
+}
+
 void Renderer::recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
-                            bool accumulate) const {
+                            bool accumulate, uint32_t sample) const {
   shared::GbufferPush gbuffer_push{};
   gbuffer_push.view_projection = camera.view_projection;
   // A pixel offset d moves NDC by 2d/size (NDC y points down like pixel rows).
   gbuffer_push.jitter_ndc = glm::vec4(2.0f * offset.x / settings_.width, 2.0f * offset.y / settings_.height, 0, 0);
-  gbuffer_->record(cmd, gbuffer_push);
+  recordGbuffer(cmd, gbuffer_push, sample);
 
   // The output's previous writers (an earlier sample, an earlier frame's read-back) come first.
   VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
@@ -151,9 +158,12 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       throw Error(ExitCode::kUsage, "--ssaa must be in 1.." + std::to_string(kMaxSsaa) + " (got " + std::to_string(n) + ")");
     const float weight = 1.0f / static_cast<float>(n * n);
     local.frame_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      timestamps_->recordReset(cmd);
       for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) recordSample(cmd, camera, ssaaOffset(i, j, n), weight, i + j > 0);
+        for (int i = 0; i < n; ++i)
+          recordSample(cmd, camera, ssaaOffset(i, j, n), weight, i + j > 0, static_cast<uint32_t>(j * n + i));
     });
+    local.gbuffer_timestamp_ms = timestamps_->sumMs(static_cast<uint32_t>(n * n));
   } else {
     const bool filtered = has_mirrors_ && (request.method == Method::kIsd || request.method == Method::kCubemap);
     if (filtered && ((request.method == Method::kIsd && !isd_ && path_passes_.empty()) ||
@@ -161,7 +171,11 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       throw Error(ExitCode::kInternal, "the renderer was configured without this method");
     shared::GbufferPush push{};
     push.view_projection = camera.view_projection;
-    local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) { gbuffer_->record(cmd, push); });
+    local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+      timestamps_->recordReset(cmd);
+      recordGbuffer(cmd, push, 0);
+    });
+    local.gbuffer_timestamp_ms = timestamps_->sumMs(1);
     local.shade_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
       if (filtered) lists_->recordReset(cmd);
       VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};

@@ -13,6 +13,7 @@
 
 #include "core/image.h"
 #include "gpu/context.h"
+#include "gpu/timestamp_queries.h"
 #include "render/camera_setup.h"
 #include "render/cubemap_pass.h"
 #include "render/curvature_pass.h"
@@ -67,6 +68,9 @@ struct FrameRequest {
 
 struct FrameTimings {
   double gbuffer_ms = 0;    // each pass its own fence-timed submission (none, isd)
+  // Vulkan timestamps around the G-buffer render passes (graphics work, where lavapipe's
+  // timestamps are right), summed over an SSAA frame's samples; 0 where the queue has none.
+  double gbuffer_timestamp_ms = 0;
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
   double isd_ms = 0;        // isd (or the cube-map pass for cubemap); includes residual_ms
@@ -119,7 +123,8 @@ class Renderer {
   void writeUniforms(const CameraFrame& camera);
   void createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths);
   void recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
-                    bool accumulate) const;
+                    bool accumulate, uint32_t sample) const;
+  void recordGbuffer(VkCommandBuffer cmd, const shared::GbufferPush& push, uint32_t sample) const;
   // FXAA's output is display-encoded; it is mapped back to linear so every method's image is linear.
   ImageRGB readBack(FrameTimings& timings, bool display_encoded);
 
@@ -143,6 +148,7 @@ class Renderer {
   std::unique_ptr<CubemapPass> cubemap_;
   std::unique_ptr<ResidualPass> residual_;  // full-frequency hybrid
   std::unique_ptr<FxaaPass> fxaa_;
+  std::unique_ptr<gpu::TimestampQueries> timestamps_;  // one pair per G-buffer pass of a frame
 };
 
 // Whether any surface of `scene` is a mirror under `mirror_mode` (shared::kMirror*).
