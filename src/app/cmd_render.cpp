@@ -122,13 +122,14 @@ void writeAovs(const std::filesystem::path& dir, const render::KernelImages& ker
   io::writeExr(dir / "normal_dx.exr", kernel.normal_dx);
   io::writeExr(dir / "normal_dy.exr", kernel.normal_dy);
   io::writeExr(dir / "reflected.exr", kernel.reflected);
+  io::writeExr(dir / "kernel_centre.exr", kernel.kernel_centre);
   io::writeExr(dir / "major_axis.exr", kernel.major_axis);
   io::writeExr(dir / "interior_mirror.exr", kernel.interior_mirror);
   io::writePng(dir / "interior_mirror.png", kernel.interior_mirror, 100.0f);  // 1 -> white
   io::writeExr(dir / "interior_same_surface.exr", kernel.interior_same_surface);
   io::writePng(dir / "interior_same_surface.png", kernel.interior_same_surface, 100.0f);
   std::printf("wrote AOVs to %s: sigmas.exr (R sigma_major, G sigma_minor, B anisotropy, radians), "
-              "normal_dx.exr, normal_dy.exr, reflected.exr, major_axis.exr, interior_mirror.exr, "
+              "normal_dx.exr, normal_dy.exr, reflected.exr, kernel_centre.exr, major_axis.exr, interior_mirror.exr, "
               "interior_same_surface.exr\n",
               dir.string().c_str());
 }

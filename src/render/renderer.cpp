@@ -139,6 +139,7 @@ void Renderer::recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm:
 }
 
 void Renderer::writeUniforms(const CameraFrame& camera) {
+  last_eye_ = camera.eye;
   shared::ShadeUniforms uniforms{};
   uniforms.eye = glm::vec4(camera.eye, 1.0f);
   uniforms.forward = glm::vec4(camera.forward, 0.0f);
@@ -251,7 +252,7 @@ KernelImages Renderer::readKernelImages() {
   std::vector<float> axis = fetch(curvature_->kernelAxis()), major = fetch(curvature_->kernelMajor());
   std::vector<float> dndx = fetch(curvature_->normalDx()), dndy = fetch(curvature_->normalDy());
   std::vector<float> position = fetch(gbuffer_->position());
-  KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), {}, {}};
+  KernelImages images{ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), ImageRGB(w, h), {}, {}};
   // The curvature pass writes mirror pixels only; elsewhere the other images are undefined.
   for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i)
     if (axis[4 * i] == 0.0f && axis[4 * i + 1] == 0.0f && axis[4 * i + 2] == 0.0f)
@@ -259,15 +260,22 @@ KernelImages Renderer::readKernelImages() {
         for (int c = 0; c < 4; ++c) (*image)[4 * i + c] = 0.0f;
   std::vector<bool> mirror(static_cast<size_t>(w) * h);
   for (size_t i = 0; i < mirror.size(); ++i) mirror[i] = axis[4 * i] != 0.0f || axis[4 * i + 1] != 0.0f || axis[4 * i + 2] != 0.0f;
-  InteriorMasks masks = computeInteriorMasks(w, h, position, fetch(gbuffer_->normal()), mirror);
+  std::vector<float> normal = fetch(gbuffer_->normal());
+  InteriorMasks masks = computeInteriorMasks(w, h, position, normal, mirror);
   images.interior_mirror = std::move(masks.continuous);
   images.interior_same_surface = std::move(masks.same_surface);
   for (size_t i = 0, n = static_cast<size_t>(w) * h; i < n; ++i) {
     for (int c = 0; c < 3; ++c) {
-      images.reflected.texels[3 * i + c] = axis[4 * i + c];
+      images.kernel_centre.texels[3 * i + c] = axis[4 * i + c];
       images.major_axis.texels[3 * i + c] = major[4 * i + c];
       images.normal_dx.texels[3 * i + c] = dndx[4 * i + c];
       images.normal_dy.texels[3 * i + c] = dndy[4 * i + c];
+    }
+    if (mirror[i]) {
+      const glm::vec3 p(position[4 * i], position[4 * i + 1], position[4 * i + 2]);
+      const glm::vec3 n(normal[4 * i], normal[4 * i + 1], normal[4 * i + 2]);
+      const glm::vec3 r = glm::reflect(glm::normalize(p - last_eye_), n);
+      for (int c = 0; c < 3; ++c) images.reflected.texels[3 * i + c] = r[c];
     }
     float sigma_major = axis[4 * i + 3], sigma_minor = major[4 * i + 3];
     images.sigmas.texels[3 * i + 0] = sigma_major;

@@ -92,7 +92,8 @@ glm::vec2 ssaaOffset(int i, int j, int n);
 
 // The per-pixel kernel of the last ISD frame, for --aov output and tests.
 struct KernelImages {
-  ImageRGB reflected;    // r
+  ImageRGB reflected;      // r at the pixel centre, reflect(v, n) from the G-buffer
+  ImageRGB kernel_centre;  // the kernel's centre direction: the box mean of r (curvature.comp)
   ImageRGB major_axis;   // t
   ImageRGB sigmas;       // (sigma_major, sigma_minor, sigma_minor / sigma_major), radians
   ImageRGB normal_dx;    // dn/dx
@@ -131,6 +132,7 @@ class Renderer {
   gpu::Context& context_;
   RenderSettings settings_;
   bool has_mirrors_ = false;
+  glm::vec3 last_eye_{0.0f};  // the last frame's eye, for KernelImages::reflected
   GpuScene scene_;
   EnvmapTexture envmap_;
   gpu::Buffer uniforms_;  // shared::ShadeUniforms, host visible

@@ -66,7 +66,7 @@ class AdaptiveIsd : public ::testing::Test {
     render::Renderer renderer(sharedContext(), s, env_.image, settings);
     render::CameraFrame frame = render::makeCameraFrame(s.cameras.at(0), kWidth, kHeight, 0.01f);
     ImageRGB image = renderer.render(frame, {render::Method::kIsd, 1}, timings);
-    if (axis) *axis = renderer.readKernelImages().reflected;
+    if (axis) *axis = renderer.readKernelImages().kernel_centre;
     return image;
   }
 

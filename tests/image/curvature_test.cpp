@@ -168,7 +168,7 @@ TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
       if (!covered) continue;
       mean = glm::normalize(mean);
       const glm::dvec3 centre = traceSphere(rendered.frame, x + 0.5, y + 0.5).r;
-      const float* k = rendered.kernel.reflected.at(x, y);
+      const float* k = rendered.kernel.kernel_centre.at(x, y);
       // The same second-order centre from the true sphere's rays one pixel apart: what the
       // curvature pass would give without tessellation and float G-buffer positions.
       glm::dvec3 ideal = centre;

@@ -134,7 +134,7 @@ Sweep attenuationSweep(int l) {
     const ImageRGB gaussian = renderHybrid(sphere, envmap, camera, width, width * 3 / 4, "off", sh::Window::kNone).sh_only;
     for (size_t i = 0; i < h.image.texels.size() / 3; ++i) {
       if (h.kernel.interior_mirror.texels[3 * i] == 0) continue;
-      const float* r = &h.kernel.reflected.texels[3 * i];
+      const float* r = &h.kernel.kernel_centre.texels[3 * i];
       const sh::Vec3 s = sh::toShFrame({r[0], r[1], r[2]});
       const double y = sh::evaluateSh(l, s.x, s.y, s.z)[sh::shIndex(l, k)];
       const double sigma = h.kernel.sigmas.texels[3 * i];

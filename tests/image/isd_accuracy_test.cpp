@@ -99,7 +99,7 @@ void checkAgainstCpu(int lmax, render::IsdVariant variant) {
   // Every 3rd pixel keeps the double evaluation affordable at L = 40; all paths are covered.
   for (int y = 0; y < kHeight; y += 1)
     for (int x = (y % 3); x < kWidth; x += 3) {
-      const float* r = kernel.reflected.at(x, y);
+      const float* r = kernel.kernel_centre.at(x, y);
       if (r[0] == 0.0f && r[1] == 0.0f && r[2] == 0.0f) continue;  // not a mirror pixel
       const float* t = kernel.major_axis.at(x, y);
       const float* sigmas = kernel.sigmas.at(x, y);
