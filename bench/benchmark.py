@@ -49,7 +49,8 @@ METHODS = [("none", ["--method", "none"], 5),
            ("isd15-plain", ["--method", "isd", "--lmax", "15", "--adaptive", "off"], 5),
            ("isd15-bands", ["--method", "isd", "--lmax", "15", "--adaptive", "bands"], 5),
            ("isd15-sh", ["--method", "isd", "--lmax", "15", "--env-mode", "sh"], 5),
-           ("isd15", ["--method", "isd", "--lmax", "15"], 5)]
+           ("isd15", ["--method", "isd", "--lmax", "15"], 5),
+           ("isd15-2x", ["--method", "isd", "--lmax", "15", "--footprint", "2x"], 5)]
 # In --env-mode full, isd is the hybrid (ISD of E_L + the filtered residual) and isd15-sh is SH-only
 # ISD judged against the full-frequency reference; the bands-only variant is an sh-mode row.
 SH_ONLY = {"isd15-bands"}
@@ -346,7 +347,8 @@ def write_report(results, device, width, height, temporal=None, precompute=None,
              "`isd15` is the full-frequency hybrid (ISD of E_L plus the footprint-filtered residual) and "
              "`isd15-sh` SH-only ISD judged against the full-frequency reference. `isd15` is adaptive ISD "
              "(the default), `isd15-plain` plain ISD on every mirror pixel, `isd15-bands` adaptive with the "
-             "delta and dropped-band paths only. Errors are against SSAA 16x16 (box filter); *mirror* "
+             "delta and dropped-band paths only, `isd15-2x` adaptive ISD with the footprint from a 2x G-buffer "
+             "(`--footprint 2x`). Errors are against SSAA 16x16 (box filter); *mirror* "
              "columns are interior mirror pixels (pixel and its 8 neighbours one smooth, visible sheet of one "
              "mirror surface: same surface id, no crease, no self-occlusion; src/render/interior_mask.h). "
              "FLIP is NVIDIA's LDR-FLIP (flip-evaluator 1.7, 67 ppd) on the tonemapped PNGs; RMSE is "

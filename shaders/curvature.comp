@@ -15,6 +15,12 @@
 // r + (r_xx + r_yy) / 24 (E[x^2] = 1/12 over a unit box; docs/method.md "Kernel centre"). Where the
 // reflection bends across the pixel (a ripple crest seen at a grazing angle) this moves the kernel
 // by a good part of its width.
+//
+// Footprint scale 2 (push.paths.w; `--footprint 2x`): a second G-buffer at twice the resolution
+// holds four samples inside each pixel, at offsets (+-1/4, +-1/4). Each gets its own half-pixel
+// kernel (the same differences and centre on the fine grid), and the pixel's Gaussian takes the
+// mean and covariance of the four: the covariance of a mixture is the mean of the covariances
+// plus the spread of the means (docs/method.md "Footprint from a 2x G-buffer").
 #include "shared.h"
 #include "footprint.glsl"
 
@@ -24,6 +30,8 @@ layout(std140, set = 0, binding = kBindingCurvatureUniforms) uniform Uniforms { 
 layout(set = 0, binding = kBindingCurvaturePosition, rgba32f) uniform readonly image2D gbuffer_position;
 layout(set = 0, binding = kBindingCurvatureNormal, rgba32f) uniform readonly image2D gbuffer_normal;
 layout(set = 0, binding = kBindingCurvatureAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
+layout(set = 0, binding = kBindingCurvatureFinePosition, rgba32f) uniform readonly image2D fine_position;
+layout(set = 0, binding = kBindingCurvatureFineNormal, rgba32f) uniform readonly image2D fine_normal;
 layout(set = 0, binding = kBindingKernelAxis, rgba32f) uniform writeonly image2D kernel_axis;
 layout(set = 0, binding = kBindingKernelMajor, rgba32f) uniform writeonly image2D kernel_major;
 layout(set = 0, binding = kBindingNormalDx, rgba32f) uniform writeonly image2D normal_dx;
@@ -44,18 +52,24 @@ struct AxisDifference {
 
 vec3 reflectedAt(vec3 position, vec3 normal) { return reflect(normalize(position - u.eye.xyz), normal); }
 
-bool sameSurface(ivec2 pixel, float surface_id, vec3 normal, out vec4 position, out vec3 neighbour_normal) {
-  if (any(lessThan(pixel, ivec2(0))) || any(greaterThanEqual(pixel, u.size_mode.xy))) return false;
-  position = imageLoad(gbuffer_position, pixel);
-  neighbour_normal = imageLoad(gbuffer_normal, pixel).xyz;
+// `fine`: the 2x G-buffer's grid instead of the frame's.
+vec4 positionAt(bool fine, ivec2 pixel) { return fine ? imageLoad(fine_position, pixel) : imageLoad(gbuffer_position, pixel); }
+vec3 normalAt(bool fine, ivec2 pixel) { return (fine ? imageLoad(fine_normal, pixel) : imageLoad(gbuffer_normal, pixel)).xyz; }
+
+bool sameSurface(bool fine, ivec2 pixel, float surface_id, vec3 normal, out vec4 position, out vec3 neighbour_normal) {
+  ivec2 size = fine ? 2 * u.size_mode.xy : u.size_mode.xy;
+  if (any(lessThan(pixel, ivec2(0))) || any(greaterThanEqual(pixel, size))) return false;
+  position = positionAt(fine, pixel);
+  neighbour_normal = normalAt(fine, pixel);
   return position.w == surface_id && dot(normal, neighbour_normal) >= kCreaseCosine;
 }
 
-AxisDifference axisDifference(ivec2 pixel, ivec2 step, vec4 position, vec3 normal, float depth, vec3 reflected) {
+AxisDifference axisDifference(bool fine, ivec2 pixel, ivec2 step, vec4 position, vec3 normal, float depth,
+                              vec3 reflected) {
   vec4 p_plus, p_minus;
   vec3 n_plus, n_minus;
-  bool plus_ok = sameSurface(pixel + step, position.w, normal, p_plus, n_plus);
-  bool minus_ok = sameSurface(pixel - step, position.w, normal, p_minus, n_minus);
+  bool plus_ok = sameSurface(fine, pixel + step, position.w, normal, p_plus, n_plus);
+  bool minus_ok = sameSurface(fine, pixel - step, position.w, normal, p_minus, n_minus);
   float jump_plus = plus_ok ? abs(length(p_plus.xyz - u.eye.xyz) - depth) : 0.0;
   float jump_minus = minus_ok ? abs(length(p_minus.xyz - u.eye.xyz) - depth) : 0.0;
   AxisDifference d;
@@ -89,25 +103,80 @@ uint adaptivePath(float sigma_major, float sigma_minor) {
   return path_of_cell[j * sigma_cells + i];
 }
 
+// The kernel of one G-buffer sample's own box: its box-mean centre, its reflection Jacobian (per
+// sample spacing) and the normal differences.
+struct SampleKernel {
+  vec3 centre;
+  vec3 dr_dx, dr_dy;
+  AxisDifference along_x, along_y;
+};
+
+SampleKernel sampleKernel(bool fine, ivec2 pixel, vec4 position, vec3 normal) {
+  float depth = length(position.xyz - u.eye.xyz);
+  vec3 view = (position.xyz - u.eye.xyz) / depth;
+  vec3 reflected = normalize(reflect(view, normal));
+  SampleKernel k;
+  k.along_x = axisDifference(fine, pixel, ivec2(1, 0), position, normal, depth, reflected);
+  k.along_y = axisDifference(fine, pixel, ivec2(0, 1), position, normal, depth, reflected);
+  k.dr_dx = k.along_x.usable ? reflectionDifferential(view, normal, k.along_x.dp, k.along_x.dn, depth) : vec3(0.0);
+  k.dr_dy = k.along_y.usable ? reflectionDifferential(view, normal, k.along_y.dp, k.along_y.dn, depth) : vec3(0.0);
+  k.centre = boxMeanDirection(reflected, k.along_x.reflected_second, k.along_y.reflected_second, kPixelFilterVariance);
+  return k;
+}
+
+// The pixel's Gaussian from the four half-pixel kernels of the 2x G-buffer that lie on the pixel's
+// surface. Per sample, over its half-pixel box, the covariance is J_s J_s^T / 12 (J_s per fine
+// pixel); the pixel's is their mean plus the covariance of the four centres. `k` is the pixel's
+// 1x kernel, returned unchanged where no fine sample is on its surface.
+Footprint fineFootprint(ivec2 pixel, float surface_id, inout SampleKernel k) {
+  vec3 centres[4], dxs[4], dys[4];
+  int count = 0;
+  for (int s = 0; s < 4; ++s) {
+    ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
+    vec4 position = imageLoad(fine_position, fine_pixel);
+    if (position.w != surface_id) continue;
+    SampleKernel fk = sampleKernel(true, fine_pixel, position, imageLoad(fine_normal, fine_pixel).xyz);
+    centres[count] = fk.centre;
+    dxs[count] = fk.dr_dx;
+    dys[count] = fk.dr_dy;
+    ++count;
+  }
+  if (count == 0) return footprintFromJacobian(k.centre, k.dr_dx, k.dr_dy, kPixelFilterVariance);
+  vec3 mean = vec3(0.0), dx = vec3(0.0), dy = vec3(0.0);
+  for (int s = 0; s < count; ++s) mean += centres[s], dx += dxs[s], dy += dys[s];
+  vec3 centre = normalize(mean);
+  vec3 t0, b0;
+  tangentBasis(centre, t0, b0);
+  vec2 mean_tangent = vec2(dot(t0, mean), dot(b0, mean)) / float(count);
+  float A = 0.0, B = 0.0, C = 0.0;
+  for (int s = 0; s < count; ++s) {
+    vec2 jx = vec2(dot(t0, dxs[s]), dot(b0, dxs[s])), jy = vec2(dot(t0, dys[s]), dot(b0, dys[s]));
+    vec2 offset = vec2(dot(t0, centres[s]), dot(b0, centres[s])) - mean_tangent;
+    A += kPixelFilterVariance * (jx.x * jx.x + jy.x * jy.x) + offset.x * offset.x;
+    B += kPixelFilterVariance * (jx.x * jx.y + jy.x * jy.y) + offset.x * offset.y;
+    C += kPixelFilterVariance * (jx.y * jx.y + jy.y * jy.y) + offset.y * offset.y;
+  }
+  k.centre = centre;
+  k.dr_dx = 2.0 * dx / float(count);  // per frame pixel, for the cube map and the residual
+  k.dr_dy = 2.0 * dy / float(count);
+  return footprintFromCovariance(centre, t0, b0, A / float(count), B / float(count), C / float(count));
+}
+
 // One invocation per listed mirror pixel (the shading pass's list); the kernel axis image was
 // cleared, so every other pixel reads as "not a mirror" (xyz = 0).
 void main() {
   ivec2 pixel;
   if (!listedPixel(kMirrorList, u.size_mode.xy, pixel)) return;
   vec4 position = imageLoad(gbuffer_position, pixel);
-  vec3 normal = imageLoad(gbuffer_normal, pixel).xyz;
-  float depth = length(position.xyz - u.eye.xyz);
-  vec3 view = (position.xyz - u.eye.xyz) / depth;
-  vec3 reflected = normalize(reflect(view, normal));
-
-  AxisDifference along_x = axisDifference(pixel, ivec2(1, 0), position, normal, depth, reflected);
-  AxisDifference along_y = axisDifference(pixel, ivec2(0, 1), position, normal, depth, reflected);
-  vec3 dr_dx = along_x.usable ? reflectionDifferential(view, normal, along_x.dp, along_x.dn, depth) : vec3(0.0);
-  vec3 dr_dy = along_y.usable ? reflectionDifferential(view, normal, along_y.dp, along_y.dn, depth) : vec3(0.0);
-  vec3 centre = boxMeanDirection(reflected, along_x.reflected_second, along_y.reflected_second, kPixelFilterVariance);
-  Footprint f = footprintFromJacobian(reflected, dr_dx, dr_dy, kPixelFilterVariance);
-  f.major_axis = axisOrthogonalTo(centre, f.major_axis);
-  reflected = centre;
+  SampleKernel k = sampleKernel(false, pixel, position, imageLoad(gbuffer_normal, pixel).xyz);
+  Footprint f;
+  if (push.paths.w == 2) {
+    f = fineFootprint(pixel, position.w, k);
+  } else {
+    f = footprintFromJacobian(k.centre, k.dr_dx, k.dr_dy, kPixelFilterVariance);
+  }
+  AxisDifference along_x = k.along_x, along_y = k.along_y;
+  vec3 reflected = k.centre, dr_dx = k.dr_dx, dr_dy = k.dr_dy;
 
   imageStore(kernel_axis, pixel, vec4(reflected, f.sigma_major));
   imageStore(kernel_major, pixel, vec4(f.major_axis, f.sigma_minor));

@@ -25,14 +25,8 @@ struct Footprint {
   vec3 major_axis;  // unit, orthogonal to r
 };
 
-Footprint footprintFromJacobian(vec3 r, vec3 dr_dx, vec3 dr_dy, float pixel_variance) {
-  vec3 t0, b0;
-  tangentBasis(r, t0, b0);
-  vec2 jx = vec2(dot(t0, dr_dx), dot(b0, dr_dx));
-  vec2 jy = vec2(dot(t0, dr_dy), dot(b0, dr_dy));
-  float A = pixel_variance * (jx.x * jx.x + jy.x * jy.x);
-  float B = pixel_variance * (jx.x * jx.y + jy.x * jy.y);
-  float C = pixel_variance * (jx.y * jx.y + jy.y * jy.y);
+// The Gaussian of covariance [A B; B C] on the tangent basis (t0, b0) of r.
+Footprint footprintFromCovariance(vec3 r, vec3 t0, vec3 b0, float A, float B, float C) {
   float half_sum = 0.5 * (A + C);
   float root = sqrt(0.25 * (A - C) * (A - C) + B * B);
   Footprint f;
@@ -50,6 +44,17 @@ Footprint footprintFromJacobian(vec3 r, vec3 dr_dx, vec3 dr_dy, float pixel_vari
   return f;
 }
 
+// Sigma = s^2 J J^T on the tangent basis of r.
+Footprint footprintFromJacobian(vec3 r, vec3 dr_dx, vec3 dr_dy, float pixel_variance) {
+  vec3 t0, b0;
+  tangentBasis(r, t0, b0);
+  vec2 jx = vec2(dot(t0, dr_dx), dot(b0, dr_dx));
+  vec2 jy = vec2(dot(t0, dr_dy), dot(b0, dr_dy));
+  return footprintFromCovariance(r, t0, b0, pixel_variance * (jx.x * jx.x + jy.x * jy.x),
+                                 pixel_variance * (jx.x * jx.y + jy.x * jy.y),
+                                 pixel_variance * (jx.y * jx.y + jy.y * jy.y));
+}
+
 // The mean of r over the pixel filter, to second order: r + s^2 (r_xx + r_yy) / 2, from the
 // second differences of the reflected direction (one pixel apart); r itself where they are
 // missing or not finite.
@@ -57,17 +62,6 @@ vec3 boxMeanDirection(vec3 r, vec3 r_xx, vec3 r_yy, float pixel_variance) {
   vec3 mean = r + 0.5 * pixel_variance * (r_xx + r_yy);
   float len = length(mean);
   return (isnan(len) || isinf(len) || len < 0.5) ? r : mean / len;
-}
-
-// `axis` made orthogonal to the unit vector `centre` (the kernel frame moves with the centre); an
-// arbitrary tangent where it is parallel.
-vec3 axisOrthogonalTo(vec3 centre, vec3 axis) {
-  vec3 t = axis - dot(axis, centre) * centre;
-  float len = length(t);
-  if (len > 1e-6 && !isnan(len)) return t / len;
-  vec3 t0, b0;
-  tangentBasis(centre, t0, b0);
-  return t0;
 }
 
 #endif

@@ -65,6 +65,9 @@ ISD_CONST(int, kBindingReflectionDx, 8);  // out: xyz = dr/dx (reflection Jacobi
 ISD_CONST(int, kBindingReflectionDy, 9);  // out: xyz = dr/dy
 ISD_CONST(int, kBindingCurvatureLists, 10);  // PixelLists: reads list 0, appends to path lists
 ISD_CONST(int, kBindingCurvaturePaths, 11);  // std430 uint[]: adaptive path per (sigma, aspect) cell
+// The 2x G-buffer of `--footprint 2x` (the frame's own G-buffer images when the scale is 1).
+ISD_CONST(int, kBindingCurvatureFinePosition, 12);
+ISD_CONST(int, kBindingCurvatureFineNormal, 13);
 
 // Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
 // the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
@@ -142,7 +145,8 @@ ISD_STRUCT(IsdParams) {
 // Curvature pass push constants: the adaptive path table (sh::AdaptivePathTable) it classifies
 // each mirror pixel's kernel with.
 ISD_STRUCT(CurvaturePush) {
-  ivec4 paths;      // x = 1: append each pixel to list kFirstPathList + path; y = sigma cells, z = aspect cells
+  ivec4 paths;      // x = 1: append each pixel to list kFirstPathList + path; y = sigma cells, z = aspect cells;
+                    // w = footprint scale: 1 (the frame's G-buffer) or 2 (a 2x G-buffer, four samples per pixel)
   vec4 path_grid;   // x = ln sigma_min, y = ln sigma step (cell i: [min + i step, min + (i+1) step))
 };
 

@@ -59,6 +59,9 @@ constexpr const char* kRenderHelp =
     "                               dropped bands only; off: plain ISD on every mirror pixel\n"
     "  --tolerance E                (isd) adaptive error budget relative to the envmap's mean radiance\n"
     "                               (default 0.01; 0 makes every pixel full ISD)\n"
+    "  --footprint 1x|2x            (isd, cubemap) where the per-pixel footprint comes from: 1x, the frame's\n"
+    "                               G-buffer (default); 2x, a second G-buffer at twice the resolution,\n"
+    "                               four samples per pixel (closer to SSAA's footprint, one more G-buffer pass)\n"
     "  --aov DIR                    (isd) also write the curvature buffer and kernel widths as EXR\n"
     "  --frames N                   render N frames and report the median time (default 1)\n"
     "  --mirror all|metallic        all: every surface a mirror tinted by base colour (default);\n"
@@ -140,7 +143,7 @@ int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
              "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
-             "fxaa-preset", "orbit", "adaptive", "tolerance", "lmax-tolerance"},
+             "fxaa-preset", "orbit", "adaptive", "tolerance", "lmax-tolerance", "footprint"},
             {"help", "validation"});
   if (args.has("help")) {
     std::fputs(kRenderHelp, stdout);
@@ -193,6 +196,12 @@ int runRender(const Words& words) {
   if (!(precompute_options.adaptive_params.tolerance >= 0.0 && precompute_options.adaptive_params.tolerance <= 1.0))
     throw Error(ExitCode::kUsage, "--tolerance must be in [0, 1]");
 
+  const std::string footprint = args.getString("footprint", "1x");
+  if (footprint != "1x" && footprint != "2x")
+    throw Error(ExitCode::kUsage, "--footprint must be '1x' or '2x' (got '" + footprint + "')");
+  if (args.has("footprint") && request.method != render::Method::kIsd && request.method != render::Method::kCubemap)
+    throw Error(ExitCode::kUsage, "--footprint goes with --method isd or cubemap");
+
   std::optional<std::filesystem::path> exr_path, png_path;
   if (auto out = args.get("out")) exr_path = *out;
   if (auto png = args.get("png")) png_path = *png;
@@ -217,6 +226,7 @@ int runRender(const Words& words) {
   settings.irradiance_sh = inputs.irradiance_sh;
   settings.fxaa = request.fxaa_preset != 0;
   settings.exposure = static_cast<float>(exposure);
+  settings.footprint_scale = footprint == "2x" ? 2 : 1;
   const bool filtered = request.method == render::Method::kIsd || request.method == render::Method::kCubemap;
   if (filtered && !render::sceneHasMirrors(inputs.scene, settings.mirror_mode))
     std::printf("no mirror surfaces in %s (--mirror %s): no curvature, ISD or cube-map pass is built; the "
@@ -269,7 +279,8 @@ int runRender(const Words& words) {
     std::printf(" (%d samples; G-buffer passes %.1f ms by Vulkan timestamps)\n", request.ssaa * request.ssaa,
                 median.gbuffer_timestamp_ms);
   else
-    std::printf(" (G-buffer %.1f [Vulkan timestamps %.1f], shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
+    std::printf(" (G-buffer %.1f%s [Vulkan timestamps %.1f], shading %.1f, curvature %.1f, ISD %.1f%s, FXAA %.1f ms)\n", median.gbuffer_ms,
+                settings.footprint_scale == 2 ? (" + 2x " + std::to_string(median.footprint_gbuffer_ms).substr(0, 5)).c_str() : "",
                 median.gbuffer_timestamp_ms, median.shade_ms, median.curvature_ms, median.isd_ms,
                 settings.residual ? (" incl. residual " + std::to_string(median.residual_ms).substr(0, 5)).c_str() : "",
                 median.fxaa_ms);

@@ -11,8 +11,8 @@
 
 namespace isd::render {
 
-CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const gpu::Buffer& uniforms,
-                             uint32_t width, uint32_t height, const PixelLists& lists,
+CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const GbufferPass* fine_gbuffer,
+                             const gpu::Buffer& uniforms, uint32_t width, uint32_t height, const PixelLists& lists,
                              const sh::AdaptivePathTable* paths)
     : lists_(lists) {
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
@@ -35,10 +35,11 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
     push_.paths = glm::ivec4(1, paths->params.sigma_count, paths->params.aspect_count, 0);
     push_.path_grid = glm::vec4(paths->logSigmaMin(), paths->logSigmaStep(), 0.0f, 0.0f);
   }
+  push_.paths.w = fine_gbuffer ? 2 : 1;
   paths_ = gpu::Buffer::createWithData(context, path_of_cell.data(), path_of_cell.size() * sizeof(uint32_t),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-  const std::array<VkDescriptorSetLayoutBinding, 12> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 14> bindings{{
       computeBinding(shared::kBindingCurvatureUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
       computeBinding(shared::kBindingCurvaturePosition, storage),
       computeBinding(shared::kBindingCurvatureNormal, storage),
@@ -51,6 +52,8 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
       computeBinding(shared::kBindingReflectionDy, storage),
       computeBinding(shared::kBindingCurvatureLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingCurvaturePaths, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingCurvatureFinePosition, storage),
+      computeBinding(shared::kBindingCurvatureFineNormal, storage),
   }};
   pass_ = ComputePass(context, kSpirv_curvature_comp, bindings, sizeof(shared::CurvaturePush));
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -60,6 +63,9 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   set.writeImage(shared::kBindingCurvaturePosition, storage, gbuffer.position().view(), general);
   set.writeImage(shared::kBindingCurvatureNormal, storage, gbuffer.normal().view(), general);
   set.writeImage(shared::kBindingCurvatureAlbedo, storage, gbuffer.albedo().view(), general);
+  const GbufferPass& fine = fine_gbuffer ? *fine_gbuffer : gbuffer;
+  set.writeImage(shared::kBindingCurvatureFinePosition, storage, fine.position().view(), general);
+  set.writeImage(shared::kBindingCurvatureFineNormal, storage, fine.normal().view(), general);
   set.writeImage(shared::kBindingKernelAxis, storage, kernel_axis_.view(), general);
   set.writeImage(shared::kBindingKernelMajor, storage, kernel_major_.view(), general);
   set.writeImage(shared::kBindingNormalDx, storage, normal_dx_.view(), general);

@@ -1,12 +1,13 @@
 // The screen-space curvature buffer and per-pixel anisotropic Gaussian (shaders/curvature.comp).
 // Outputs, all RGBA32F in GENERAL layout:
-//   kernelAxis():  xyz = reflected direction r, w = sigma_major (radians)
+//   kernelAxis():  xyz = the kernel centre (box mean of r), w = sigma_major (radians)
 //   kernelMajor(): xyz = major axis t (unit, orthogonal to r), w = sigma_minor (radians)
 //   normalDx(), normalDy(): xyz = dn/dx, dn/dy per pixel, w = 1 when that difference was usable
 //   reflectionDx(), reflectionDy(): xyz = dr/dx, dr/dy (for the cube map's textureGrad)
 // The kernel frame is R = [t, r x t, r] (canonical kernel: centre +z, major axis +x).
 // It runs over the mirror-pixel list only; kernelAxis() is cleared first, so xyz = 0 marks every
-// other pixel (the other images are undefined there). Given an adaptive path table it also sorts
+// other pixel (the other images are undefined there). With a 2x G-buffer the kernel is the moment
+// match of the four half-pixel kernels inside each pixel. Given an adaptive path table it also sorts
 // the pixels into the path lists (shared::kFirstPathList + path).
 #pragma once
 
@@ -21,8 +22,10 @@ namespace isd::render {
 
 class CurvaturePass {
  public:
-  CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const gpu::Buffer& uniforms, uint32_t width,
-                uint32_t height, const PixelLists& lists, const sh::AdaptivePathTable* paths);
+  // `fine_gbuffer`: a G-buffer at twice the size for the 2x footprint, or null for the 1x one.
+  CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const GbufferPass* fine_gbuffer,
+                const gpu::Buffer& uniforms, uint32_t width, uint32_t height, const PixelLists& lists,
+                const sh::AdaptivePathTable* paths);
 
   void record(VkCommandBuffer cmd) const;
 

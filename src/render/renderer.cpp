@@ -52,8 +52,15 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   has_mirrors_ = sceneHasMirrors(scene, settings.mirror_mode);
   // A scene without mirror surfaces has nothing to filter: no curvature, ISD or cube-map pipeline.
   if (!has_mirrors_) return;
+  if (settings.footprint_scale != 1 && settings.footprint_scale != 2)
+    throw Error(ExitCode::kUsage, "the footprint scale must be 1 or 2 (got " + std::to_string(settings.footprint_scale) + ")");
+  if ((settings.isd || settings.cubemap) && settings.footprint_scale == 2) {
+    checkResolution(context, 2 * settings.width, 2 * settings.height);
+    fine_gbuffer_ = std::make_unique<GbufferPass>(context, scene_, 2 * width, 2 * height);
+  }
   if (settings.isd || settings.cubemap)
-    curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, uniforms_, width, height, *lists_, paths);
+    curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, fine_gbuffer_.get(), uniforms_, width, height,
+                                                 *lists_, paths);
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
   if (settings.isd && settings.residual)
@@ -177,6 +184,15 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       recordGbuffer(cmd, push, 0);
     });
     local.gbuffer_timestamp_ms = timestamps_->sumMs(1);
+    if (fine_gbuffer_ && filtered) {
+      local.footprint_gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
+        timestamps_->recordReset(cmd);
+        timestamps_->recordBegin(cmd, 0);
+        fine_gbuffer_->record(cmd, push);
+        timestamps_->recordEnd(cmd, 0);
+      });
+      local.gbuffer_timestamp_ms += timestamps_->sumMs(1);
+    }
     local.shade_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
       if (filtered) lists_->recordReset(cmd);
       VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
@@ -229,7 +245,7 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       for (int path = 0; path + shared::kFirstPathList < shared::kMaxPixelLists; ++path)
         local.path_pixels[path] = counts[shared::kFirstPathList + path];
     }
-    local.frame_ms = local.gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
+    local.frame_ms = local.gbuffer_ms + local.footprint_gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;
   }
   if (request.fxaa_preset != 0) {
     if (!fxaa_) throw Error(ExitCode::kInternal, "the renderer was configured without FXAA");

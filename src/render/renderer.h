@@ -55,6 +55,9 @@ struct RenderSettings {
   // integrated over each pixel's footprint and added to ISD's result.
   std::optional<ImageRGB> residual;
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
+  // Where the footprint comes from (isd, cubemap): 1, the frame's G-buffer; 2, a second G-buffer at
+  // twice the resolution, four samples per pixel (curvature.comp, docs/method.md).
+  int footprint_scale = 1;
   float exposure = 1.0f;        // the display transform FXAA runs after
 };
 
@@ -71,6 +74,7 @@ struct FrameTimings {
   // Vulkan timestamps around the G-buffer render passes (graphics work, where lavapipe's
   // timestamps are right), summed over an SSAA frame's samples; 0 where the queue has none.
   double gbuffer_timestamp_ms = 0;
+  double footprint_gbuffer_ms = 0;  // --footprint 2x: the 2x G-buffer's own submission (fence)
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
   double isd_ms = 0;        // isd (or the cube-map pass for cubemap); includes residual_ms
@@ -138,6 +142,7 @@ class Renderer {
   gpu::Buffer uniforms_;  // shared::ShadeUniforms, host visible
   gpu::Image output_;
   std::unique_ptr<GbufferPass> gbuffer_;
+  std::unique_ptr<GbufferPass> fine_gbuffer_;  // --footprint 2x only
   std::unique_ptr<ShadePass> shade_;
   std::unique_ptr<CurvaturePass> curvature_;
   std::unique_ptr<PixelLists> lists_;

@@ -85,6 +85,14 @@ TEST_F(CliErrors, UnknownFlagAndMethod) {
   EXPECT_EQ(runIsd("render --method magic" + outputs()).exit_code, 2);
 }
 
+TEST_F(CliErrors, BadFootprintOption) {
+  for (const char* option : {"--method isd --footprint 3x", "--method none --footprint 2x"}) {
+    RunResult run = runIsd(std::string("render ") + option + outputs());
+    EXPECT_EQ(run.exit_code, 2) << option << ": " << run.output;
+    EXPECT_NE(run.output.find("--footprint"), std::string::npos) << run.output;
+  }
+}
+
 TEST_F(CliErrors, NoVulkanDeviceNamesThePackage) {
   RunResult run = runIsd("render" + outputs(), "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json");
   EXPECT_EQ(run.exit_code, 6) << run.output;

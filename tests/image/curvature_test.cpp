@@ -69,7 +69,7 @@ struct RenderedSphere {
   render::KernelImages kernel;
 };
 
-RenderedSphere renderMirrorSphere() {
+RenderedSphere renderMirrorSphere(int footprint_scale = 1) {
   scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 192, 384, glm::vec3(1.0f));
   scene::Camera camera;
   camera.eye = glm::vec3(0.3f, 0.5f, 4.0f);
@@ -79,6 +79,7 @@ RenderedSphere renderMirrorSphere() {
   settings.width = kSize;
   settings.height = kSize;
   settings.isd = kernelOnlySetup();
+  settings.footprint_scale = footprint_scale;
   render::Renderer renderer(sharedContext(), sphere, makeTestEnvmap(64), settings);
   render::CameraFrame frame = render::makeCameraFrame(camera, kSize, kSize, 0.01f);
   render::FrameRequest request;
@@ -190,6 +191,62 @@ TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
               bent, centre_offset_sum / bent, kernel_offset_sum / bent, ideal_sum / bent, worst_kernel_offset);
   ASSERT_GT(bent, 100u) << "the silhouette band should bend the reflection across many pixels";
   EXPECT_LT(kernel_offset_sum, 0.5 * centre_offset_sum) << "the kernel centre should remove most of the offset";
+}
+
+// The box moments of r over one pixel from kRays x kRays analytic rays: the mean direction and
+// sqrt(trace) of the covariance on its tangent plane (false if the box leaves the sphere).
+bool boxMoments(const render::CameraFrame& frame, int x, int y, glm::dvec3& mean, double& width) {
+  constexpr int kRays = 32;
+  std::vector<glm::dvec3> rays;
+  mean = glm::dvec3(0.0);
+  for (int j = 0; j < kRays; ++j)
+    for (int i = 0; i < kRays; ++i) {
+      SphereHit hit = traceSphere(frame, x + (i + 0.5) / kRays, y + (j + 0.5) / kRays);
+      if (!hit.hit) return false;
+      rays.push_back(hit.r);
+      mean += hit.r;
+    }
+  mean = glm::normalize(mean);
+  double second = 0.0;  // E|r - mean|^2 on the tangent plane
+  for (const glm::dvec3& r : rays) {
+    glm::dvec3 tangential = r - glm::dot(r, mean) * mean;
+    second += glm::dot(tangential, tangential);
+  }
+  width = std::sqrt(second / rays.size());
+  return true;
+}
+
+// --footprint 2x (four half-pixel kernels from a 2x G-buffer, moment-matched) must be closer to the
+// pixel's true box moments than the 1x kernel where the reflection bends across the pixel: both
+// the centre and the width sqrt(sigma_major^2 + sigma_minor^2) = sqrt(trace Sigma). Measured over
+// the 472 bent pixels: centre error 5.3e-4 -> 3.8e-4 rad, relative width error 0.041 -> 0.004.
+TEST(Curvature, TwoTimesFootprintIsCloserToTheBoxMoments) {
+  const RenderedSphere one = renderMirrorSphere(1), two = renderMirrorSphere(2);
+  double centre_error[2] = {0, 0}, width_error[2] = {0, 0};
+  size_t bent = 0;
+  for (int y = 1; y < kSize - 1; ++y)
+    for (int x = 1; x < kSize - 1; ++x) {
+      if (!neighbourhoodOnSphere(one.frame, x, y, 1)) continue;
+      glm::dvec3 mean;
+      double width;
+      if (!boxMoments(one.frame, x, y, mean, width)) continue;
+      const glm::dvec3 centre = traceSphere(one.frame, x + 0.5, y + 0.5).r;
+      if (std::acos(std::min(1.0, glm::dot(centre, mean))) < 1e-3) continue;
+      ++bent;
+      const RenderedSphere* rendered[2] = {&one, &two};
+      for (int s = 0; s < 2; ++s) {
+        const float* k = rendered[s]->kernel.kernel_centre.at(x, y);
+        const float* sigmas = rendered[s]->kernel.sigmas.at(x, y);
+        centre_error[s] += std::acos(std::min(1.0, glm::dot(glm::normalize(glm::dvec3(k[0], k[1], k[2])), mean)));
+        width_error[s] += std::abs(std::hypot(sigmas[0], sigmas[1]) - width) / width;
+      }
+    }
+  std::printf("box moments, %zu bent pixels: mean centre error 1x %.2e, 2x %.2e rad; mean relative width error 1x "
+              "%.3f, 2x %.3f\n",
+              bent, centre_error[0] / bent, centre_error[1] / bent, width_error[0] / bent, width_error[1] / bent);
+  ASSERT_GT(bent, 100u);
+  EXPECT_LT(centre_error[1], 0.9 * centre_error[0]);
+  EXPECT_LT(width_error[1], 0.5 * width_error[0]);
 }
 
 }  // namespace

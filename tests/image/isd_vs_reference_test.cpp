@@ -21,8 +21,9 @@
 namespace isd::test {
 namespace {
 
+constexpr int kWidth = 240, kHeight = 180;
+
 TEST(IsdVsReference, IsdRemovesMuchOfTheLookupErrorOnInteriorMirrorPixels) {
-  constexpr int kWidth = 240, kHeight = 180;
   std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
   scene::Scene scene = scene::loadGltfFromMemory(glb, ".", "default scene");
   render::BandLimitedEnv env = render::makeBandLimitedEnv(content::makeDefaultEnvmap(512), 15, sh::kDefaultWindow);
@@ -49,6 +50,33 @@ TEST(IsdVsReference, IsdRemovesMuchOfTheLookupErrorOnInteriorMirrorPixels) {
   ASSERT_GT(isd_error.pixels, 10000u);
   EXPECT_LT(isd_error.rmse_linear, 0.8 * none_error.rmse_linear);
   EXPECT_GT(isd_error.psnr_tonemapped, none_error.psnr_tonemapped);
+}
+
+// --footprint 2x: the kernel from four G-buffer samples per pixel must beat the 1x kernel on
+// interior mirror pixels of the default scene (same renderer settings otherwise; docs/method.md).
+// Measured at 240x180: 0.0301 -> 0.0092 (SSAA 2x2: 0.0162); the bound asks for half.
+TEST(IsdVsReference, TwoTimesFootprintBeatsTheOneTimesFootprint) {
+  std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
+  scene::Scene scene = scene::loadGltfFromMemory(glb, ".", "default scene");
+  render::BandLimitedEnv env = render::makeBandLimitedEnv(content::makeDefaultEnvmap(512), 15, sh::kDefaultWindow);
+  render::CameraFrame frame = render::makeCameraFrame(scene.cameras.at(0), kWidth, kHeight, 0.01f);
+  ImageRGB images[2], mask, reference;
+  for (int scale = 1; scale <= 2; ++scale) {
+    render::RenderSettings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.isd = render::makeIsdSetup(15, env.coefficients, render::IsdVariant::kGenerated, nullptr);
+    settings.footprint_scale = scale;
+    render::Renderer renderer(sharedContext(), scene, env.image, settings);
+    images[scale - 1] = renderer.render(frame, {render::Method::kIsd, 1});
+    if (scale == 1) {
+      mask = renderer.readKernelImages().interior_mirror;
+      reference = renderer.render(frame, {render::Method::kSsaa, 16});
+    }
+  }
+  ImageError one = compareImages(reference, images[0], &mask, 1.0f), two = compareImages(reference, images[1], &mask, 1.0f);
+  std::printf("interior mirror RMSE vs SSAA16: 1x footprint %.5f, 2x footprint %.5f\n", one.rmse_linear, two.rmse_linear);
+  EXPECT_LT(two.rmse_linear, 0.5 * one.rmse_linear);
 }
 
 }  // namespace

@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""How well can any single Gaussian per pixel do? The offline check behind docs/results.md
+("What bounds any single-Gaussian kernel").
+
+Per scene (the default and the three shared pairs of the benchmark; `--sh` mode, L = 15, 640x480)
+it renders SSAA 16x16 (the reference), SSAA 2x2 and 4x4, `none`, plain ISD with its AOVs, and the
+AOVs again at 4x the resolution. The 4x AOV holds the reflected direction at the 16 positions
+SSAA 4x4 samples, which gives the mean and covariance of r over each pixel. A Gaussian with those
+*true* moments is integrated against E_L offline: 7x7 Gauss-Hermite points on the tangent plane,
+bilinear lookups in E_L's equirect image. `isd sh project` / `reconstruct` make that image at
+2048x1024. The pixel's tint is taken as none / E_L(r). The printout is interior-mirror RMSE
+against the reference for none, ISD, that Gaussian, SSAA 2x2 and SSAA 4x4.
+
+Run: build/bench-venv/bin/python bench/footprint_bound.py [--out-dir out/footprint_bound]
+(about two minutes per scene here; needs the OpenEXR module of build/bench-venv).
+"""
+import argparse
+import os
+import subprocess
+import sys
+
+import numpy as np
+import Imath
+import OpenEXR
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ISD = os.path.join(ROOT, "build", "isd")
+SHARED = os.path.join(os.path.dirname(ROOT), "shared", "assets")
+WIDTH, HEIGHT, LMAX = 640, 480, 15
+
+
+def read_exr(path):
+    f = OpenEXR.InputFile(path)
+    window = f.header()["dataWindow"]
+    w, h = window.max.x - window.min.x + 1, window.max.y - window.min.y + 1
+    pixel = Imath.PixelType(Imath.PixelType.FLOAT)
+    return np.stack([np.frombuffer(f.channel(c, pixel), np.float32).reshape(h, w) for c in "RGB"], -1).astype(np.float64)
+
+
+def isd(*args):
+    subprocess.run([ISD, *args], check=True, capture_output=True, text=True)
+
+
+def scenes():
+    yield "default", [], None
+    if not os.path.isdir(SHARED):
+        print(f"{SHARED} is absent: the default scene only", file=sys.stderr)
+        return
+    for name, scene, env in [("PicaPicaRobot + studio_small_03", "scenes/PicaPicaRobot/scene.gltf", "envmaps/studio_small_03_1k.hdr"),
+                             ("Suzanne + venice_sunset", "scenes/Suzanne/suzi.glb", "envmaps/venice_sunset_1k.hdr"),
+                             ("teapot + st_fagans_interior", "scenes/teapot/teapot.gltf", "envmaps/st_fagans_interior_1k.hdr")]:
+        yield name, ["--scene", os.path.join(SHARED, scene), "--env", os.path.join(SHARED, env)], os.path.join(SHARED, env)
+
+
+class EquirectLookup:
+    """Bilinear lookups in an equirect image (docs/conventions.md: u = 0.5 + atan2(x, -z)/2pi, v = acos(y)/pi)."""
+
+    def __init__(self, image):
+        self.image = image
+        self.h, self.w = image.shape[:2]
+
+    def __call__(self, d):
+        d = d / np.linalg.norm(d, axis=-1, keepdims=True)
+        x = (0.5 + np.arctan2(d[..., 0], -d[..., 2]) / (2 * np.pi)) * self.w - 0.5
+        y = np.arccos(np.clip(d[..., 1], -1, 1)) / np.pi * self.h - 0.5
+        x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+        fx, fy = (x - x0)[..., None], (y - y0)[..., None]
+
+        def texel(xx, yy):
+            return self.image[np.clip(yy, 0, self.h - 1), xx % self.w]
+        top = texel(x0, y0) * (1 - fx) + texel(x0 + 1, y0) * fx
+        bottom = texel(x0, y0 + 1) * (1 - fx) + texel(x0 + 1, y0 + 1) * fx
+        return top * (1 - fy) + bottom * fy
+
+
+def gaussian_integral(lookup, r0, t0, b0, covariance, mean):
+    """E_L integrated against the Gaussian (mean, covariance) on the tangent plane (t0, b0) of r0."""
+    nodes, weights = np.polynomial.hermite_e.hermegauss(7)
+    weights = weights / weights.sum()
+    variances, axes = np.linalg.eigh(covariance)
+    widths = np.sqrt(np.maximum(variances, 0.0))
+    total = 0.0
+    for a, wa in zip(nodes, weights):
+        for c, wc in zip(nodes, weights):
+            offset = mean + axes[..., :, 0] * (a * widths[:, 0:1]) + axes[..., :, 1] * (c * widths[:, 1:2])
+            angle = np.linalg.norm(offset, axis=-1, keepdims=True)
+            unit = offset / np.maximum(angle, 1e-12)
+            direction = np.cos(angle) * r0 + np.sin(angle) * (unit[:, 0:1] * t0 + unit[:, 1:2] * b0)
+            total = total + wa * wc * lookup(direction)
+    return total
+
+
+def bound(out, name, scene_args, env_path, index):
+    tag = os.path.join(out, f"s{index}_")
+    print(f"scene {index + 1}: {name}: rendering", file=sys.stderr, flush=True)
+    size = ["--width", str(WIDTH), "--height", str(HEIGHT)]
+    for label, method in [("ref", ["--method", "ssaa", "--ssaa", "16"]), ("ssaa2", ["--method", "ssaa", "--ssaa", "2"]),
+                          ("ssaa4", ["--method", "ssaa", "--ssaa", "4"]), ("none", ["--method", "none"])]:
+        isd("render", *scene_args, *method, *size, "--out", tag + label + ".exr")
+    isd("render", *scene_args, "--method", "isd", "--adaptive", "off", *size, "--aov", tag + "aov", "--out", tag + "isd.exr")
+    isd("render", *scene_args, "--method", "isd", "--adaptive", "off", "--width", str(4 * WIDTH), "--height",
+        str(4 * HEIGHT), "--aov", tag + "aov4", "--out", tag + "isd4.exr")
+    env_args = ["--env", env_path] if env_path else []
+    if not env_path:
+        isd("make-assets", "--out-dir", tag + "assets")
+        env_args = ["--env", os.path.join(tag + "assets", "default_env.exr")]
+    isd("sh", "project", *env_args, "--lmax", str(LMAX), "--out", tag + "coeffs.json")
+    isd("sh", "reconstruct", "--coeffs", tag + "coeffs.json", "--width", "2048", "--height", "1024", "--out", tag + "EL.exr")
+    print(f"scene {index + 1}: {name}: integrating", file=sys.stderr, flush=True)
+
+    r = read_exr(tag + "aov/reflected.exr")
+    t = read_exr(tag + "aov/major_axis.exr")
+    samples = read_exr(tag + "aov4/reflected.exr").reshape(HEIGHT, 4, WIDTH, 4, 3).transpose(0, 2, 1, 3, 4)
+    samples = samples.reshape(HEIGHT, WIDTH, 16, 3)
+    mask = (read_exr(tag + "aov/interior_mirror.exr")[..., 0] > 0.5) & (np.abs(samples).sum(-1) > 0).all(-1)
+    ys, xs = np.nonzero(mask)
+    r0 = r[ys, xs]
+    t0 = t[ys, xs] - (t[ys, xs] * r0).sum(-1, keepdims=True) * r0
+    t0 /= np.linalg.norm(t0, axis=-1, keepdims=True)
+    b0 = np.cross(r0, t0)
+    s = samples[ys, xs]
+    tangent = np.stack([(s * t0[:, None]).sum(-1), (s * b0[:, None]).sum(-1)], -1)
+    mean = tangent.mean(1)
+    centred = tangent - mean[:, None]
+    covariance = np.einsum("nki,nkj->nij", centred, centred) / 15.0  # 16 midpoint samples: box variance x 16/15
+
+    lookup = EquirectLookup(read_exr(tag + "EL.exr"))
+    images = {label: read_exr(tag + label + ".exr")[ys, xs] for label in ("ref", "none", "isd", "ssaa2", "ssaa4")}
+    centre_lookup = lookup(r0)
+    tint = np.where(centre_lookup > 1e-3, images["none"] / np.maximum(centre_lookup, 1e-3), 0.0)
+    images["gaussian"] = tint * gaussian_integral(lookup, r0, t0, b0, covariance, mean)
+    rmse = {label: float(np.sqrt(((images[label] - images["ref"]) ** 2).mean())) for label in images if label != "ref"}
+    print(f"| {name} | {len(ys)} | {rmse['none']:.5f} | {rmse['isd']:.5f} | {rmse['gaussian']:.5f} | "
+          f"{rmse['ssaa2']:.5f} | {rmse['ssaa4']:.5f} |", flush=True)
+    return rmse
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out-dir", default=os.path.join(ROOT, "out", "footprint_bound"))
+    args = parser.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+    print("| scene | interior px | none | ISD (plain) | Gaussian of the true moments | SSAA 2x2 | SSAA 4x4 |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for i, (name, scene_args, env) in enumerate(scenes()):
+        bound(args.out_dir, name, scene_args, env, i)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
