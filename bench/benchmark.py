@@ -170,6 +170,8 @@ def plot(results, quick):
             if not r["method"].startswith("ssaa"):
                 # Adaptive ISD (the default isd) stands out; everything else is a square.
                 style = dict(marker="*", markersize=11, color="black") if r["method"] == "isd15" else dict(marker="s")
+                if r["method"] == "isd15-2x":  # the 2x-footprint variant: a black diamond beside the star
+                    style = dict(marker="D", markersize=7, color="black", markerfacecolor="white")
                 ax.plot(r["ms"], r[key], linestyle="none", label=r["method"], **style)
         ax.set_xscale("log")
         ax.set_xlabel("frame time (ms, log)")
@@ -253,7 +255,12 @@ def main():
     parser.add_argument("--env-modes", default="sh,full", help="comma-separated: sh, full")
     parser.add_argument("--resolution", default="640x480", help="WxH of the full run (default 640x480)")
     parser.add_argument("--out-dir", help="write everything there instead of docs/ and out/bench (no report)")
+    parser.add_argument("--report-only", action="store_true",
+                        help="render nothing: rewrite docs/results.md and the plot from out/bench's last full run "
+                             "(after editing docs/results_notes.md)")
     args = parser.parse_args()
+    if args.report_only:
+        return report_from_last_run()
     width, height = (240, 180) if args.quick else tuple(int(v) for v in args.resolution.split("x"))
     global DOCS, OUT
     if args.out_dir:
@@ -298,6 +305,21 @@ def main():
         print(open(os.path.join(OUT, "results.csv")).read())
         return smoke_checks(results) if args.quick else 0
     write_report(results, results[0]["device"], width, height, temporal, precompute, pairs)
+    return 0
+
+
+def report_from_last_run():
+    """docs/results.md and the plot again from out/bench/*.json, as the last full run wrote them."""
+    def load(name):
+        path = os.path.join(OUT, name)
+        return json.load(open(path)) if os.path.exists(path) else None
+    run = load("results.json")
+    if not run:
+        print(f"no {os.path.join(OUT, 'results.json')}: run the full benchmark first")
+        return 1
+    plot(run["results"], False)
+    write_report(run["results"], run["results"][0]["device"], run["width"], run["height"], load("temporal.json"),
+                 load("precompute.json"), load("pairs.json"))
     return 0
 
 
@@ -405,7 +427,7 @@ def write_report(results, device, width, height, temporal=None, precompute=None,
     lines += open(os.path.join(DOCS, "results_notes.md")).read().splitlines()
     with atomic_open(os.path.join(DOCS, "results.md")) as out:
         out.write("\n".join(lines) + "\n")
-    print("wrote docs/results.md, out/bench/results.json and results.csv")
+    print("wrote docs/results.md and its plot")
 
 
 if __name__ == "__main__":
