@@ -49,11 +49,11 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   if (settings.fxaa) fxaa_ = std::make_unique<FxaaPass>(context, output_, settings.exposure);
   const sh::AdaptivePathTable* paths =
       settings.isd && settings.adaptive_paths ? &*settings.adaptive_paths : nullptr;
+  if (settings.footprint_scale != 1 && settings.footprint_scale != 2)
+    throw Error(ExitCode::kUsage, "the footprint scale must be 1 or 2 (got " + std::to_string(settings.footprint_scale) + ")");
   has_mirrors_ = sceneHasMirrors(scene, settings.mirror_mode);
   // A scene without mirror surfaces has nothing to filter: no curvature, ISD or cube-map pipeline.
   if (!has_mirrors_) return;
-  if (settings.footprint_scale != 1 && settings.footprint_scale != 2)
-    throw Error(ExitCode::kUsage, "the footprint scale must be 1 or 2 (got " + std::to_string(settings.footprint_scale) + ")");
   if ((settings.isd || settings.cubemap) && settings.footprint_scale == 2) {
     checkResolution(context, 2 * settings.width, 2 * settings.height);
     fine_gbuffer_ = std::make_unique<GbufferPass>(context, scene_, 2 * width, 2 * height);
@@ -119,9 +119,10 @@ glm::vec2 ssaaOffset(int i, int j, int n) {
   return glm::vec2((i + 0.5f) / n - 0.5f, (j + 0.5f) / n - 0.5f);
 }
 
-void Renderer::recordGbuffer(VkCommandBuffer cmd, const shared::GbufferPush& push, uint32_t sample) const {
+void Renderer::recordGbuffer(VkCommandBuffer cmd, const GbufferPass& pass, const shared::GbufferPush& push,
+                             uint32_t sample) const {
   timestamps_->recordBegin(cmd, sample);
-  gbuffer_->record(cmd, push);
+  pass.record(cmd, push);
   timestamps_->recordEnd(cmd, sample);
 }
 
@@ -131,7 +132,7 @@ void Renderer::recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm:
   gbuffer_push.view_projection = camera.view_projection;
   // A pixel offset d moves NDC by 2d/size (NDC y points down like pixel rows).
   gbuffer_push.jitter_ndc = glm::vec4(2.0f * offset.x / settings_.width, 2.0f * offset.y / settings_.height, 0, 0);
-  recordGbuffer(cmd, gbuffer_push, sample);
+  recordGbuffer(cmd, *gbuffer_, gbuffer_push, sample);
 
   // The output's previous writers (an earlier sample, an earlier frame's read-back) come first.
   VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
@@ -181,15 +182,13 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
     push.view_projection = camera.view_projection;
     local.gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
       timestamps_->recordReset(cmd);
-      recordGbuffer(cmd, push, 0);
+      recordGbuffer(cmd, *gbuffer_, push, 0);
     });
     local.gbuffer_timestamp_ms = timestamps_->sumMs(1);
     if (fine_gbuffer_ && filtered) {
       local.footprint_gbuffer_ms = context_.submitAndWait([&](VkCommandBuffer cmd) {
         timestamps_->recordReset(cmd);
-        timestamps_->recordBegin(cmd, 0);
-        fine_gbuffer_->record(cmd, push);
-        timestamps_->recordEnd(cmd, 0);
+        recordGbuffer(cmd, *fine_gbuffer_, push, 0);
       });
       local.gbuffer_timestamp_ms += timestamps_->sumMs(1);
     }

@@ -129,7 +129,9 @@ class Renderer {
   void createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths);
   void recordSample(VkCommandBuffer cmd, const CameraFrame& camera, glm::vec2 offset, float weight,
                     bool accumulate, uint32_t sample) const;
-  void recordGbuffer(VkCommandBuffer cmd, const shared::GbufferPush& push, uint32_t sample) const;
+  // `pass` between the begin and end timestamps of pair `sample`.
+  void recordGbuffer(VkCommandBuffer cmd, const GbufferPass& pass, const shared::GbufferPush& push,
+                     uint32_t sample) const;
   // FXAA's output is display-encoded; it is mapped back to linear so every method's image is linear.
   ImageRGB readBack(FrameTimings& timings, bool display_encoded);
 
