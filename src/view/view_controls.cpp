@@ -41,6 +41,7 @@ void ViewControls::applyKey(const KeyPress& key, ViewState& state, OrbitCamera& 
     case GLFW_KEY_KP_SUBTRACT: state.exposure /= kExposureStep; result.render = true; break;
     case GLFW_KEY_EQUAL:
     case GLFW_KEY_KP_ADD: state.exposure *= kExposureStep; result.render = true; break;
+    case GLFW_KEY_F: state.footprint_scale = 3 - state.footprint_scale; result.render = true; break;
     case GLFW_KEY_E: state.envmap = (state.envmap + 1) % envmap_count_; result.render = true; break;
     case GLFW_KEY_R: camera.reset(); result.render = true; break;
     case GLFW_KEY_P:

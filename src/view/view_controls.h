@@ -12,6 +12,7 @@ constexpr const char* kViewKeysHelp =
     "keys:  1..5 method: 1 none, 2 FXAA, 3 cube map, 4 ISD, 5 SSAA N   (Shift+1..5: the right half)\n"
     "       S split screen on/off (drag the divider with the left button)   M magnifier on/off\n"
     "       [ ] SSAA N down/up   , . L down/up   - = exposure down/up   E next envmap\n"
+    "       F footprint 1x/2x (ISD, cube map: the kernel from a 2x G-buffer)\n"
     "       R reset camera   P screenshot (EXR + PNG, as isd render writes)   H this help   Esc/Q quit\n"
     "mouse: left drag orbit, right or middle drag (or Shift+left) pan, wheel zoom\n";
 

@@ -28,6 +28,7 @@ double ViewRenderer::ensure(const RendererKey& key) {
   settings.irradiance_sh = env.irradiance_sh;
   settings.fxaa = true;
   settings.exposure = key.exposure;
+  settings.footprint_scale = key.footprint_scale;
   app::PrecomputeOptions choices = choices_;
   choices.lmax = key.lmax;
   // E_L, the ISD tables and the cube maps depend on L and the envmap only: a resize or an exposure

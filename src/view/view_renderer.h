@@ -24,6 +24,7 @@ struct RendererKey {
   int lmax = 15;
   size_t envmap = 0;
   float exposure = 1.0f;
+  int footprint_scale = 1;
   bool operator==(const RendererKey&) const = default;
 };
 

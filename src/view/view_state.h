@@ -16,6 +16,7 @@ struct ViewState {
   bool magnifier = true;                 // follows the cursor while it is in the window
   int ssaa = 4;                          // N of SSAA N x N
   int lmax = 15;
+  int footprint_scale = 1;               // 1 or 2: --footprint 1x|2x for ISD and the cube map
   float exposure = 1.0f;
   size_t envmap = 0;                     // index into the --env list
 

@@ -47,7 +47,8 @@ std::string titleText(const ViewState& state, const RenderedFrame& frame, const 
   if (state.split)
     title += "  |  " + methodLabel(state.right, state.ssaa) + " " + describeTimings(frame.right_timings);
   char tail[160];
-  std::snprintf(tail, sizeof tail, "  |  L %d, exposure %.2f, %s, %dx%d, display %.0f ms", state.lmax, state.exposure,
+  std::snprintf(tail, sizeof tail, "  |  L %d, footprint %dx, exposure %.2f, %s, %dx%d, display %.0f ms", state.lmax,
+                state.footprint_scale, state.exposure,
                 envmap.c_str(), width, height, display_ms);
   return title + tail;
 }
@@ -115,7 +116,7 @@ int runViewer(const ViewerOptions& options, const scene::Scene& scene, std::vect
 
     // In --screenshot-after mode every frame is rendered, so N frames means N renders.
     if (need_render || options.screenshot_after > 0) {
-      const double rebuild_ms = renderer.ensure({width, height, state.lmax, state.envmap, state.exposure});
+      const double rebuild_ms = renderer.ensure({width, height, state.lmax, state.envmap, state.exposure, state.footprint_scale});
       if (rebuild_ms > 0) std::printf("renderer (re)built for %dx%d, L %d in %.0f ms\n", width, height, state.lmax, rebuild_ms);
       frame.left = renderer.render(camera.camera(), state.left, state.ssaa, &frame.left_timings);
       stats.add(methodLabel(state.left, state.ssaa), frame.left_timings.frame_ms);

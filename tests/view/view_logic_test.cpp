@@ -1,10 +1,12 @@
-// The viewer's display-free logic: the mouse camera and the split-screen composition.
+// The viewer's display-free logic: the mouse camera, the split-screen composition and key handling.
 #include <gtest/gtest.h>
 
+#include <GLFW/glfw3.h>
 #include <glm/glm.hpp>
 
 #include "view/orbit_camera.h"
 #include "view/split_view.h"
+#include "view/view_controls.h"
 
 namespace isd::view {
 namespace {
@@ -86,6 +88,19 @@ TEST(SplitView, OverlaysAreDrawnOnlyWhereAsked) {
   magnifier.magnifier_y = 10;
   const std::vector<uint8_t> with_magnifier = displayBytes(black, 1.0f, magnifier);
   EXPECT_GT(std::count(with_magnifier.begin(), with_magnifier.end(), 255), 0);  // its frame
+}
+
+TEST(ViewControls, FTogglesTheFootprintAndAsksForARender) {
+  ViewControls controls(1);
+  ViewState state;
+  OrbitCamera camera(startCamera());
+  InputEvents events;
+  events.keys.push_back({GLFW_KEY_F, 0});
+  ControlResult first = controls.apply(events, 640, 480, state, camera);
+  EXPECT_EQ(state.footprint_scale, 2);
+  EXPECT_TRUE(first.render);
+  controls.apply(events, 640, 480, state, camera);
+  EXPECT_EQ(state.footprint_scale, 1);
 }
 
 }  // namespace
