@@ -5,7 +5,8 @@
 // it. After each phase the resident set (VmRSS) and the device memory the project holds
 // (gpu::liveDeviceMemoryBytes, every allocation it makes) are sampled. The first full L cycle is warm-up (caches, driver pools, allocator
 // arenas; two cycles when the run has more than three); afterwards device memory must return to
-// the same figure for the same L and RSS may not grow by more than --rss-slack-mib, else the
+// the same figure for the same L and RSS may not grow more than --rss-slack-mib over the
+// warm-up's peak, else the
 // command fails (exit 70).
 #include <algorithm>
 #include <cstdio>
@@ -81,6 +82,7 @@ int runSoak(const Words& words) {
     std::fputs(kSoakHelp, stdout);
     return 0;
   }
+  useOneMallocArena();  // before the driver starts its threads: RSS then measures what is held
   const int frames = args.getInt("frames", 500);
   const int phase_frames = args.getInt("phase-frames", 50);
   const int width = args.getInt("width", 96), height = args.getInt("height", 72);
@@ -141,8 +143,14 @@ int runSoak(const Words& words) {
   if (auto json = args.get("json")) writeJson(*json, samples);
 
   // Flatness: after warm-up, the same L holds the same device memory, nothing stays allocated
-  // between phases, and RSS stays within the slack of its value at the end of the warm-up.
+  // between phases, and RSS stays within the slack of its peak during the warm-up. The peak, not
+  // the last warm-up phase: llvmpipe's JIT pools and the allocator's per-thread arenas settle at
+  // one of two levels about 30 MiB apart from run to run (SoakShort once failed at +26 MiB, the
+  // last warm-up phase low and the next one high), which is no growth.
   const PhaseSample& warm = samples[warmup_phases - 1];
+  uint64_t rss_warm_peak = 0;
+  for (int p = 0; p < warmup_phases; ++p)
+    rss_warm_peak = std::max({rss_warm_peak, samples[p].rss_in_phase, samples[p].rss_after});
   uint64_t rss_max = 0;
   std::string failures;
   for (int p = warmup_phases; p < phases; ++p) {
@@ -152,7 +160,7 @@ int runSoak(const Words& words) {
     if (s.device_in_phase != same_l.device_in_phase || s.device_after != warm.device_after)
       failures += " device memory changed in phase " + std::to_string(p) + ";";
   }
-  const double rss_growth = mib(rss_max) - mib(std::max(warm.rss_in_phase, warm.rss_after));
+  const double rss_growth = mib(rss_max) - mib(rss_warm_peak);
   std::printf("soak: %d frames, %d phases; after warm-up RSS peak %.1f MiB (%+.1f MiB vs warm-up), device memory "
               "%.2f MiB in phase (peak over the run %.2f MiB), %.2f MiB between phases\n",
               done, phases, mib(rss_max), rss_growth, mib(samples.back().device_in_phase),

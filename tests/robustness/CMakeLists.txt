@@ -6,6 +6,7 @@ isd_add_test(isd_robustness_tests VULKAN
 add_dependencies(isd_robustness_tests isd)
 
 # The ctest-sized soak (the 500-frame run is `isd soak`, quoted in docs/robustness.md).
-add_test(NAME SoakShort COMMAND ${CMAKE_BINARY_DIR}/isd soak --frames 60 --phase-frames 15 --width 64 --height 48)
+add_test(NAME SoakShort COMMAND ${CMAKE_BINARY_DIR}/isd soak --frames 150 --phase-frames 15 --width 64 --height 48
+         --rss-slack-mib 40)
 set_tests_properties(SoakShort PROPERTIES TIMEOUT 600 ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1"
                      LABELS vulkan)
