@@ -73,6 +73,19 @@ void writeJson(const std::string& path, const std::vector<PhaseSample>& samples)
   });
 }
 
+// Under AddressSanitizer freed memory waits in a quarantine, so RSS is no measure of what is held.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 }  // namespace
 
 int runSoak(const Words& words) {
@@ -165,7 +178,11 @@ int runSoak(const Words& words) {
               "%.2f MiB in phase (peak over the run %.2f MiB), %.2f MiB between phases\n",
               done, phases, mib(rss_max), rss_growth, mib(samples.back().device_in_phase),
               mib(gpu::peakDeviceMemoryBytes()), mib(samples.back().device_after));
-  if (rss_growth > slack_mib) failures += " RSS grew by more than " + std::to_string(slack_mib) + " MiB;";
+  if (kAddressSanitizer)
+    std::printf("RSS check skipped: AddressSanitizer's quarantine holds freed memory, so RSS grows by design "
+                "(device memory is still checked)\n");
+  else if (rss_growth > slack_mib)
+    failures += " RSS grew by more than " + std::to_string(slack_mib) + " MiB;";
   if (!failures.empty()) throw Error(ExitCode::kInternal, "soak: memory is not flat:" + failures);
   return 0;
 }
