@@ -142,6 +142,29 @@ TEST(Curvature, MirrorSphereMatchesClosedForm) {
               median(sigma_errors), worst_sigma, median(normal_errors), worst_normal, sigma_errors.size());
 }
 
+// The box moments of r over one pixel from kRays x kRays analytic rays: the mean direction and
+// sqrt(trace) of the covariance on its tangent plane (false if the box leaves the sphere).
+bool boxMoments(const render::CameraFrame& frame, int x, int y, glm::dvec3& mean, double& width) {
+  constexpr int kRays = 32;
+  std::vector<glm::dvec3> rays;
+  mean = glm::dvec3(0.0);
+  for (int j = 0; j < kRays; ++j)
+    for (int i = 0; i < kRays; ++i) {
+      SphereHit hit = traceSphere(frame, x + (i + 0.5) / kRays, y + (j + 0.5) / kRays);
+      if (!hit.hit) return false;
+      rays.push_back(hit.r);
+      mean += hit.r;
+    }
+  mean = glm::normalize(mean);
+  double second = 0.0;  // E|r - mean|^2 on the tangent plane
+  for (const glm::dvec3& r : rays) {
+    glm::dvec3 tangential = r - glm::dot(r, mean) * mean;
+    second += glm::dot(tangential, tangential);
+  }
+  width = std::sqrt(second / rays.size());
+  return true;
+}
+
 // The kernel centre is the mean reflected direction over the pixel box (curvature.comp), which
 // the oracle integrates with 32 x 32 analytic rays per pixel. Near the silhouette, where the
 // reflection bends across a pixel, the centre ray is off that mean by milliradians; the kernel
@@ -150,7 +173,6 @@ TEST(Curvature, MirrorSphereMatchesClosedForm) {
 // tenths (1.7e-4), so the rest is the tessellated sphere's G-buffer, not the formula.
 TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
   const RenderedSphere rendered = renderMirrorSphere();
-  constexpr int kRays = 32;
   double ideal_sum = 0.0, centre_offset_sum = 0.0, kernel_offset_sum = 0.0, worst_kernel_offset = 0.0;
   size_t bent = 0;
   for (int y = 1; y < kSize - 1; ++y)
@@ -158,16 +180,9 @@ TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
       // The 3x3 neighbours on the sphere (the curvature pass's central differences) and the
       // whole pixel box on it too.
       if (!neighbourhoodOnSphere(rendered.frame, x, y, 1)) continue;
-      glm::dvec3 mean(0.0);
-      bool covered = true;
-      for (int j = 0; j < kRays && covered; ++j)
-        for (int i = 0; i < kRays && covered; ++i) {
-          SphereHit hit = traceSphere(rendered.frame, x + (i + 0.5) / kRays, y + (j + 0.5) / kRays);
-          covered = hit.hit;
-          mean += hit.r;
-        }
-      if (!covered) continue;
-      mean = glm::normalize(mean);
+      glm::dvec3 mean;
+      double width;
+      if (!boxMoments(rendered.frame, x, y, mean, width)) continue;
       const glm::dvec3 centre = traceSphere(rendered.frame, x + 0.5, y + 0.5).r;
       const float* k = rendered.kernel.kernel_centre.at(x, y);
       // The same second-order centre from the true sphere's rays one pixel apart: what the
@@ -191,29 +206,6 @@ TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
               bent, centre_offset_sum / bent, kernel_offset_sum / bent, ideal_sum / bent, worst_kernel_offset);
   ASSERT_GT(bent, 100u) << "the silhouette band should bend the reflection across many pixels";
   EXPECT_LT(kernel_offset_sum, 0.5 * centre_offset_sum) << "the kernel centre should remove most of the offset";
-}
-
-// The box moments of r over one pixel from kRays x kRays analytic rays: the mean direction and
-// sqrt(trace) of the covariance on its tangent plane (false if the box leaves the sphere).
-bool boxMoments(const render::CameraFrame& frame, int x, int y, glm::dvec3& mean, double& width) {
-  constexpr int kRays = 32;
-  std::vector<glm::dvec3> rays;
-  mean = glm::dvec3(0.0);
-  for (int j = 0; j < kRays; ++j)
-    for (int i = 0; i < kRays; ++i) {
-      SphereHit hit = traceSphere(frame, x + (i + 0.5) / kRays, y + (j + 0.5) / kRays);
-      if (!hit.hit) return false;
-      rays.push_back(hit.r);
-      mean += hit.r;
-    }
-  mean = glm::normalize(mean);
-  double second = 0.0;  // E|r - mean|^2 on the tangent plane
-  for (const glm::dvec3& r : rays) {
-    glm::dvec3 tangential = r - glm::dot(r, mean) * mean;
-    second += glm::dot(tangential, tangential);
-  }
-  width = std::sqrt(second / rays.size());
-  return true;
 }
 
 // --footprint 2x (four half-pixel kernels from a 2x G-buffer, moment-matched) must be closer to the
