@@ -236,8 +236,13 @@ def smoke_checks(results):
             plain, adaptive = by_method["isd15-plain"], by_method["isd15"]
             if not adaptive["rmse_linear_mask"] <= 1.05 * plain["rmse_linear_mask"]:
                 failures.append(f"{result['env_mode']}: adaptive ISD's interior RMSE is more than 5% above plain ISD's")
-            if not adaptive["ms"] < plain["ms"]:
-                failures.append(f"{result['env_mode']}: adaptive ISD is not faster than plain ISD")
+            # Work, not time: under CI's parallel ctest load a frame time can double at random
+            # (this check flaked once at 91 against 116 ms); the report quotes the measured times.
+            work = re.search(r"per mirror pixel [\d.]+ bands, ([\d.]+) directions \(plain ISD: \d+, (\d+)\)",
+                             result["paths"].get("isd15", ""))
+            if not work or not float(work.group(1)) < 0.5 * float(work.group(2)):
+                failures.append(f"{result['env_mode']}: adaptive ISD does not evaluate under half of plain ISD's "
+                                f"directions per mirror pixel ({work.group(0) if work else 'no path counts'})")
         for row in result["rows"]:  # a timestamp interval lies inside its fence-timed submission
             ts = row.get("gbuffer_timestamp_ms", float("nan"))
             if not np.isnan(ts) and not 0.0 < ts <= 1.01 * row["ms"] + 0.05:

@@ -19,8 +19,8 @@ layout(std140, set = 0, binding = kBindingIsdParams) uniform Params { IsdParams 
 layout(set = 0, binding = kBindingIsdKernelAxis, rgba32f) uniform readonly image2D kernel_axis;
 layout(set = 0, binding = kBindingIsdKernelMajor, rgba32f) uniform readonly image2D kernel_major;
 layout(set = 0, binding = kBindingIsdAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
-layout(std430, set = 0, binding = kBindingIsdDirections) readonly buffer Directions { vec4 directions[]; };
-layout(std430, set = 0, binding = kBindingIsdTable) readonly buffer Table { vec4 weights[]; };
+layout(set = 0, binding = kBindingIsdDirections) uniform samplerBuffer directions;
+layout(set = 0, binding = kBindingIsdTable) uniform samplerBuffer weights;  // texelFetch: see isd_pass.cpp
 layout(std430, set = 0, binding = kBindingIsdEnv) readonly buffer Env { vec4 env[]; };
 layout(set = 0, binding = kBindingIsdOutput, rgba32f) uniform writeonly image2D out_color;
 layout(std430, set = 0, binding = kBindingIsdStats) buffer Stats { uint path_counts[]; };
@@ -41,8 +41,8 @@ struct Cells {
 const int kBandGroups = (kLmax + 4) / 4;
 
 vec4 groupWeights(Cells cells, int offset) {
-  return cells.w00 * weights[cells.c00 + offset] + cells.w10 * weights[cells.c10 + offset] +
-         cells.w01 * weights[cells.c01 + offset] + cells.w11 * weights[cells.c11 + offset];
+  return cells.w00 * texelFetch(weights, cells.c00 + offset) + cells.w10 * texelFetch(weights, cells.c10 + offset) +
+         cells.w01 * texelFetch(weights, cells.c01 + offset) + cells.w11 * texelFetch(weights, cells.c11 + offset);
 }
 
 // Supplies envBands(s) (bands[l] = E_l(s)), weightedBands(cells, m, D) = sum_l weight(l, m)
@@ -55,7 +55,7 @@ vec3 envAt(vec3 world_direction) {
 }
 
 vec3 directionTerm(int m, int direction_count, mat3 frame, Cells cells) {
-  envBands(toShFrame(frame * directions[m].xyz));
+  envBands(toShFrame(frame * texelFetch(directions, m).xyz));
   return weightedBands(cells, m * kBandGroups);
 }
 

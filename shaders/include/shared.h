@@ -81,8 +81,8 @@ ISD_CONST(int, kBindingIsdParams, 0);
 ISD_CONST(int, kBindingIsdKernelAxis, 1);
 ISD_CONST(int, kBindingIsdKernelMajor, 2);
 ISD_CONST(int, kBindingIsdAlbedo, 3);
-ISD_CONST(int, kBindingIsdDirections, 4);  // std430 vec4[D]: shared direction set, canonical kernel frame
-ISD_CONST(int, kBindingIsdTable, 5);       // std430 float[]: weights, layout in IsdParams
+ISD_CONST(int, kBindingIsdDirections, 4);  // uniform texel buffer, rgba32f [D]: shared direction set, canonical kernel frame
+ISD_CONST(int, kBindingIsdTable, 5);       // uniform texel buffer, rgba32f: weights, layout in IsdParams
 ISD_CONST(int, kBindingIsdEnv, 6);         // std430 vec4[(L+1)^2]: windowed env SH, rgb
 ISD_CONST(int, kBindingIsdOutput, 7);
 ISD_CONST(int, kBindingIsdStats, 8);       // std430 uint[4]: pixels on each path (IsdPath)

@@ -1,6 +1,9 @@
 #include "gpu/buffer.h"
 
 #include <cstring>
+#include <string>
+
+#include "core/error.h"
 
 #include "gpu/vk_check.h"
 
@@ -44,6 +47,23 @@ Buffer Buffer::createWithData(Context& context, const void* data, VkDeviceSize s
     vkCmdCopyBuffer(cmd, staging.get(), buffer.get(), 1, &region);
   });
   return buffer;
+}
+
+DeviceHandle<VkBufferView> createTexelBufferView(Context& context, const Buffer& buffer, VkFormat format,
+                                                 VkDeviceSize texel_bytes, const char* what) {
+  const VkDeviceSize texels = buffer.size() / texel_bytes;
+  const uint32_t limit = context.properties().limits.maxTexelBufferElements;
+  if (texels > limit)
+    throw Error(ExitCode::kDeviceLimit, std::string(what) + " needs " + std::to_string(texels) +
+                                       " texels in a texel buffer; this device allows " + std::to_string(limit));
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = buffer.get();
+  info.format = format;
+  info.offset = 0;
+  info.range = texels * texel_bytes;
+  VkBufferView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBufferView(context.device(), &info, nullptr, &view));
+  return DeviceHandle<VkBufferView>(context.device(), view, vkDestroyBufferView);
 }
 
 }  // namespace isd::gpu

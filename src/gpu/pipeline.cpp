@@ -98,4 +98,14 @@ void DescriptorSet::writeImage(uint32_t binding, VkDescriptorType type, VkImageV
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
+void DescriptorSet::writeTexelBuffer(uint32_t binding, VkDescriptorType type, VkBufferView view) {
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = set_;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = type;
+  write.pTexelBufferView = &view;
+  vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+}
+
 }  // namespace isd::gpu

@@ -34,6 +34,7 @@ class DescriptorSet {
   void writeBuffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize size);
   void writeImage(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
                   VkSampler sampler = VK_NULL_HANDLE, uint32_t array_element = 0);
+  void writeTexelBuffer(uint32_t binding, VkDescriptorType type, VkBufferView view);
 
  private:
   VkDevice device_ = VK_NULL_HANDLE;

@@ -42,10 +42,17 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   params_ = gpu::Buffer::createWithData(context, &params, sizeof(params), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   directions_ = gpu::Buffer::createWithData(context, table.directions.data(),
                                             table.directions.size() * sizeof(glm::vec4),
-                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+                                            VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+  directions_view_ = gpu::createTexelBufferView(context, directions_, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                                sizeof(glm::vec4), "the ISD direction set");
   std::vector<float> grouped = groupWeightsByFour(table);
+  // Uniform texel buffers, not storage buffers: llvmpipe (Mesa 22.3) reads a storage buffer
+  // lane by lane behind a branch per component, a texel fetch as a plain vector gather, and these
+  // per-pixel gathers were about a third of the pass (docs/results.md "Time").
   weights_ = gpu::Buffer::createWithData(context, grouped.data(), grouped.size() * sizeof(float),
-                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+                                         VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+  weights_view_ = gpu::createTexelBufferView(context, weights_, VK_FORMAT_R32G32B32A32_SFLOAT, 4 * sizeof(float),
+                                             "the ISD decomposition table");
   env_ = gpu::Buffer::createWithData(context, env_rgb.data(), env_rgb.size() * sizeof(glm::vec4),
                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   stats_ = gpu::Buffer(context, shared::kIsdPathCount * sizeof(uint32_t),
@@ -57,8 +64,8 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
       computeBinding(shared::kBindingIsdKernelAxis, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
       computeBinding(shared::kBindingIsdKernelMajor, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
       computeBinding(shared::kBindingIsdAlbedo, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
-      computeBinding(shared::kBindingIsdDirections, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
-      computeBinding(shared::kBindingIsdTable, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
+      computeBinding(shared::kBindingIsdDirections, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER),
+      computeBinding(shared::kBindingIsdTable, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER),
       computeBinding(shared::kBindingIsdEnv, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingIsdOutput, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE),
       computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
@@ -87,8 +94,8 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
   set.writeImage(shared::kBindingIsdKernelAxis, storage_image, curvature.kernelAxis().view(), general);
   set.writeImage(shared::kBindingIsdKernelMajor, storage_image, curvature.kernelMajor().view(), general);
   set.writeImage(shared::kBindingIsdAlbedo, storage_image, gbuffer.albedo().view(), general);
-  set.writeBuffer(shared::kBindingIsdDirections, storage_buffer, directions_.get(), directions_.size());
-  set.writeBuffer(shared::kBindingIsdTable, storage_buffer, weights_.get(), weights_.size());
+  set.writeTexelBuffer(shared::kBindingIsdDirections, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, directions_view_.get());
+  set.writeTexelBuffer(shared::kBindingIsdTable, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, weights_view_.get());
   set.writeBuffer(shared::kBindingIsdEnv, storage_buffer, env_.get(), env_.size());
   set.writeImage(shared::kBindingIsdOutput, storage_image, output.view(), general);
   set.writeBuffer(shared::kBindingIsdStats, storage_buffer, stats_.get(), stats_.size());

@@ -59,6 +59,7 @@ class IsdPass {
   const PixelLists& lists_;
   int list_;
   gpu::Buffer params_, directions_, weights_, env_, stats_;
+  gpu::DeviceHandle<VkBufferView> directions_view_, weights_view_;
   ComputePass pass_;
   double shader_generation_ms_ = 0;
   bool shader_from_cache_ = false;
