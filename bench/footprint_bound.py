@@ -9,7 +9,15 @@ SSAA 4x4 samples, which gives the mean and covariance of r over each pixel. A Ga
 *true* moments is integrated against E_L offline: 7x7 Gauss-Hermite points on the tangent plane,
 bilinear lookups in E_L's equirect image. `isd sh project` / `reconstruct` make that image at
 2048x1024. The pixel's tint is taken as none / E_L(r). The printout is interior-mirror RMSE
-against the reference for none, ISD, that Gaussian, SSAA 2x2 and SSAA 4x4.
+against the reference for none, ISD, that Gaussian, SSAA 2x2 and SSAA 4x4, and for three kernels
+beyond one Gaussian (session 4), integrated the same way:
+- *box of the fitted J*: the pixel box pushed through the least-squares linear fit of the 16
+  sub-pixel directions (a parallelogram, 8x8 Gauss-Legendre points): the pixel filter's own shape;
+- *4 Gaussians, 2x data*: the mixture of the four half-pixel kernels a 2x G-buffer gives (AOVs at
+  2x; each kernel from central differences of the fine reflected directions and its box-mean
+  centre), summed instead of moment-matched into one Gaussian as `--footprint 2x` does;
+- *4 kernels of a biquadratic*: a biquadratic least-squares fit to the 16 sub-pixel directions,
+  split into four quarter-pixel Gaussians (the footprint as well as 16 samples can tell it).
 
 Run: build/bench-venv/bin/python bench/footprint_bound.py [--out-dir out/footprint_bound]
 (about two minutes per scene here; needs the OpenEXR module of build/bench-venv).
@@ -90,6 +98,50 @@ def gaussian_integral(lookup, r0, t0, b0, covariance, mean):
     return total
 
 
+def square_integral(lookup, r0, t0, b0, centre, a, b, n=8):
+    """E_L over the parallelogram centre + a x + b y, x, y in [-1/2, 1/2] (tangent-plane offsets)."""
+    nodes, weights = np.polynomial.legendre.leggauss(n)
+    nodes, weights = nodes / 2, weights / weights.sum()
+    total = 0.0
+    for x, wx in zip(nodes, weights):
+        for y, wy in zip(nodes, weights):
+            offset = centre + a * x + b * y
+            angle = np.linalg.norm(offset, axis=-1, keepdims=True)
+            unit = offset / np.maximum(angle, 1e-12)
+            total = total + wx * wy * lookup(np.cos(angle) * r0 + np.sin(angle) * (unit[:, 0:1] * t0 + unit[:, 1:2] * b0))
+    return total
+
+
+def outer(u):
+    return np.einsum("ni,nj->nij", u, u)
+
+
+def beyond_one_gaussian(lookup, r0, t0, b0, tangent, fine_block):
+    """The three kernels beyond one Gaussian (module docstring); tangent: n x 16 x 2 sub-pixel offsets."""
+    offsets = (np.arange(4) + 0.5) / 4 - 0.5
+    px, py = np.tile(offsets, 4), np.repeat(offsets, 4)
+    fit_linear = np.einsum("ij,njk->nik", np.linalg.pinv(np.stack([np.ones(16), px, py], 1)), tangent)
+    box = square_integral(lookup, r0, t0, b0, fit_linear[:, 0], fit_linear[:, 1], fit_linear[:, 2])
+
+    mixture = 0.0
+    for j in (2, 3):  # the fine samples inside the pixel sit at (2, 2)..(3, 3) of the 6x6 block
+        for i in (2, 3):
+            c = fine_block[:, j, i]
+            dx, dy = (fine_block[:, j, i + 1] - fine_block[:, j, i - 1]) / 2, (fine_block[:, j + 1, i] - fine_block[:, j - 1, i]) / 2
+            second = fine_block[:, j, i + 1] + fine_block[:, j, i - 1] + fine_block[:, j + 1, i] + fine_block[:, j - 1, i] - 4 * c
+            mixture = mixture + gaussian_integral(lookup, r0, t0, b0, (outer(dx) + outer(dy)) / 12, c + second / 24) / 4
+
+    q = np.einsum("ij,njk->nik", np.linalg.pinv(np.stack([np.ones(16), px, py, px * px, px * py, py * py], 1)), tangent)
+    quadratic = 0.0
+    for x in (-0.25, 0.25):
+        for y in (-0.25, 0.25):
+            centre = q[:, 0] + q[:, 1] * x + q[:, 2] * y + q[:, 3] * x * x + q[:, 4] * x * y + q[:, 5] * y * y
+            centre = centre + (q[:, 3] + q[:, 5]) / 48  # the quarter box's mean of the square terms
+            dx, dy = (q[:, 1] + 2 * q[:, 3] * x + q[:, 4] * y) / 2, (q[:, 2] + q[:, 4] * x + 2 * q[:, 5] * y) / 2
+            quadratic = quadratic + gaussian_integral(lookup, r0, t0, b0, (outer(dx) + outer(dy)) / 12, centre) / 4
+    return box, mixture, quadratic
+
+
 def bound(out, name, scene_args, env_path, index):
     tag = os.path.join(out, f"s{index}_")
     print(f"scene {index + 1}: {name}: rendering", file=sys.stderr, flush=True)
@@ -100,6 +152,8 @@ def bound(out, name, scene_args, env_path, index):
     isd("render", *scene_args, "--method", "isd", "--adaptive", "off", *size, "--aov", tag + "aov", "--out", tag + "isd.exr")
     isd("render", *scene_args, "--method", "isd", "--adaptive", "off", "--width", str(4 * WIDTH), "--height",
         str(4 * HEIGHT), "--aov", tag + "aov4", "--out", tag + "isd4.exr")
+    isd("render", *scene_args, "--method", "isd", "--adaptive", "off", "--width", str(2 * WIDTH), "--height",
+        str(2 * HEIGHT), "--aov", tag + "aov2", "--out", tag + "isd2.exr")
     env_args = ["--env", env_path] if env_path else []
     if not env_path:
         isd("make-assets", "--out-dir", tag + "assets")
@@ -112,8 +166,13 @@ def bound(out, name, scene_args, env_path, index):
     t = read_exr(tag + "aov/major_axis.exr")
     samples = read_exr(tag + "aov4/reflected.exr").reshape(HEIGHT, 4, WIDTH, 4, 3).transpose(0, 2, 1, 3, 4)
     samples = samples.reshape(HEIGHT, WIDTH, 16, 3)
+    fine = np.pad(read_exr(tag + "aov2/reflected.exr"), ((2, 2), (2, 2), (0, 0)))
     mask = (read_exr(tag + "aov/interior_mirror.exr")[..., 0] > 0.5) & (np.abs(samples).sum(-1) > 0).all(-1)
     ys, xs = np.nonzero(mask)
+    # The 6x6 fine samples around each pixel (fine 2x-2 .. 2x+3); pixels missing one are left out.
+    fine_block = np.stack([fine[2 * ys + j, 2 * xs + i] for j in range(6) for i in range(6)], 1).reshape(-1, 6, 6, 3)
+    complete = (np.abs(fine_block).sum(-1) > 0).all((1, 2))
+    ys, xs, fine_block = ys[complete], xs[complete], fine_block[complete]
     r0 = r[ys, xs]
     t0 = t[ys, xs] - (t[ys, xs] * r0).sum(-1, keepdims=True) * r0
     t0 /= np.linalg.norm(t0, axis=-1, keepdims=True)
@@ -129,8 +188,12 @@ def bound(out, name, scene_args, env_path, index):
     centre_lookup = lookup(r0)
     tint = np.where(centre_lookup > 1e-3, images["none"] / np.maximum(centre_lookup, 1e-3), 0.0)
     images["gaussian"] = tint * gaussian_integral(lookup, r0, t0, b0, covariance, mean)
+    fine_tangent = np.stack([(fine_block * t0[:, None, None]).sum(-1), (fine_block * b0[:, None, None]).sum(-1)], -1)
+    box, mixture, quadratic = beyond_one_gaussian(lookup, r0, t0, b0, tangent, fine_tangent)
+    images["box"], images["mixture"], images["quadratic"] = tint * box, tint * mixture, tint * quadratic
     rmse = {label: float(np.sqrt(((images[label] - images["ref"]) ** 2).mean())) for label in images if label != "ref"}
     print(f"| {name} | {len(ys)} | {rmse['none']:.5f} | {rmse['isd']:.5f} | {rmse['gaussian']:.5f} | "
+          f"{rmse['box']:.5f} | {rmse['mixture']:.5f} | {rmse['quadratic']:.5f} | "
           f"{rmse['ssaa2']:.5f} | {rmse['ssaa4']:.5f} |", flush=True)
     return rmse
 
@@ -140,8 +203,9 @@ def main():
     parser.add_argument("--out-dir", default=os.path.join(ROOT, "out", "footprint_bound"))
     args = parser.parse_args()
     os.makedirs(args.out_dir, exist_ok=True)
-    print("| scene | interior px | none | ISD (plain) | Gaussian of the true moments | SSAA 2x2 | SSAA 4x4 |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| scene | interior px | none | ISD (plain) | Gaussian of the true moments | box of the fitted J | "
+          "4 Gaussians, 2x data | 4 kernels of a biquadratic | SSAA 2x2 | SSAA 4x4 |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for i, (name, scene_args, env) in enumerate(scenes()):
         bound(args.out_dir, name, scene_args, env, i)
     return 0
