@@ -74,13 +74,25 @@ DescriptorSet::DescriptorSet(Context& context, VkDescriptorSetLayout layout,
   VK_CHECK(vkAllocateDescriptorSets(device_, &alloc, &set_));
 }
 
-void DescriptorSet::writeBuffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize size) {
-  VkDescriptorBufferInfo info{buffer, 0, size};
+namespace {
+
+// One descriptor of `set` at (binding, array_element); the caller points it at its info.
+VkWriteDescriptorSet descriptorWrite(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                     uint32_t array_element = 0) {
   VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set_;
+  write.dstSet = set;
   write.dstBinding = binding;
+  write.dstArrayElement = array_element;
   write.descriptorCount = 1;
   write.descriptorType = type;
+  return write;
+}
+
+}  // namespace
+
+void DescriptorSet::writeBuffer(uint32_t binding, VkDescriptorType type, VkBuffer buffer, VkDeviceSize size) {
+  VkDescriptorBufferInfo info{buffer, 0, size};
+  VkWriteDescriptorSet write = descriptorWrite(set_, binding, type);
   write.pBufferInfo = &info;
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
@@ -88,22 +100,13 @@ void DescriptorSet::writeBuffer(uint32_t binding, VkDescriptorType type, VkBuffe
 void DescriptorSet::writeImage(uint32_t binding, VkDescriptorType type, VkImageView view, VkImageLayout layout,
                                VkSampler sampler, uint32_t array_element) {
   VkDescriptorImageInfo info{sampler, view, layout};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set_;
-  write.dstBinding = binding;
-  write.dstArrayElement = array_element;
-  write.descriptorCount = 1;
-  write.descriptorType = type;
+  VkWriteDescriptorSet write = descriptorWrite(set_, binding, type, array_element);
   write.pImageInfo = &info;
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
 void DescriptorSet::writeTexelBuffer(uint32_t binding, VkDescriptorType type, VkBufferView view) {
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = set_;
-  write.dstBinding = binding;
-  write.descriptorCount = 1;
-  write.descriptorType = type;
+  VkWriteDescriptorSet write = descriptorWrite(set_, binding, type);
   write.pTexelBufferView = &view;
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
