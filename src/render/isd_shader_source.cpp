@@ -5,6 +5,7 @@
 #include <cstring>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "gpu/glsl_compiler.h"
@@ -53,12 +54,18 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env) {
   for (int l = 0; l <= lmax; ++l) glsl << "  bands[" << l << "] = vec3(0.0);\n";
 
   // Column m of Q_l^m = Pbar_l^m / sin^m (background §3.3), with sqrt(2) folded into the seed for
-  // m > 0; each column needs only its last two values live.
+  // m > 0; each column needs only its last two values live. The column runs scaled,
+  // q~_l = s_l Q_l^m with s_l = s_{l-2} / (a_l b_l) (s_m = s_{m+1} = 1), which turns the
+  // recurrence Q_l = a_l (z Q_{l-1} - b_l Q_{l-2}) into q~_l = (alpha_l z) q~_{l-1} - q~_{l-2},
+  // alpha_l = a_l s_l / s_{l-1}: one multiply and one FMA a step instead of three operations. The
+  // 1/s_l goes into the coefficient literals (s_l stays within 0.88-1.8 up to L = 30), and each
+  // pair of orders accumulates as (q~ C_m) e'_l^m + (q~ S_m) e'_l^-m: eight operations, not nine.
   double seed = 1.0 / std::sqrt(4.0 * M_PI);
   for (int m = 0; m <= lmax; ++m) {
     if (m > 0) seed *= std::sqrt((2.0 * m + 1.0) / (2.0 * m));
     const double scaled_seed = m == 0 ? seed : seed * std::sqrt(2.0);
     glsl << "  {\n    float q_prev = 0.0, q = " << literal(scaled_seed) << ";\n";
+    std::vector<double> scale(lmax + 1, 1.0);
     for (int l = m; l <= lmax; ++l) {
       if (l == m + 1) {
         glsl << "    q_prev = q; q = " << literal(std::sqrt(2.0 * m + 3.0)) << " * z * q_prev;\n";
@@ -66,15 +73,19 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env) {
         const double ll = double(l) * l, mm = double(m) * m, l1 = double(l - 1) * (l - 1);
         const double a = std::sqrt((4.0 * ll - 1.0) / (ll - mm));
         const double b = std::sqrt((l1 - mm) / (4.0 * l1 - 1.0));
-        glsl << "    { float q_next = " << literal(a) << " * (z * q - " << literal(b)
-             << " * q_prev); q_prev = q; q = q_next; }\n";
+        scale[l] = scale[l - 2] / (a * b);
+        const double alpha = a * scale[l] / scale[l - 1];
+        glsl << "    { float q_next = fma(" << literal(alpha) << " * z, q, -q_prev); q_prev = q; q = q_next; }\n";
       }
       const int centre = l * (l + 1);
+      auto unscaled = [&](const std::array<double, 3>& e) {
+        return vec3Literal({e[0] / scale[l], e[1] / scale[l], e[2] / scale[l]});
+      };
       if (m == 0)
-        glsl << "    bands[" << l << "] += q * " << vec3Literal(env.rgb[centre]) << ";\n";
+        glsl << "    bands[" << l << "] = fma(vec3(q), " << unscaled(env.rgb[centre]) << ", bands[" << l << "]);\n";
       else
-        glsl << "    bands[" << l << "] += q * (c" << m << " * " << vec3Literal(env.rgb[centre + m]) << " + s" << m
-             << " * " << vec3Literal(env.rgb[centre - m]) << ");\n";
+        glsl << "    bands[" << l << "] = fma(vec3(q * c" << m << "), " << unscaled(env.rgb[centre + m]) << ", fma(vec3(q * s"
+             << m << "), " << unscaled(env.rgb[centre - m]) << ", bands[" << l << "]));\n";
     }
     glsl << "  }\n";
   }
