@@ -34,7 +34,7 @@ class Buffer {
 };
 
 // A view of `buffer` as `format` texels, for a VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER binding (the
-// buffer needs VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT). Throws isd::Error(kDevice) when the
+// buffer needs VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT). Throws isd::Error(kDeviceLimit) when the
 // buffer holds more texels than the device's maxTexelBufferElements.
 DeviceHandle<VkBufferView> createTexelBufferView(Context& context, const Buffer& buffer, VkFormat format,
                                                  VkDeviceSize texel_bytes, const char* what);

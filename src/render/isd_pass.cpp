@@ -47,8 +47,8 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
                                                 sizeof(glm::vec4), "the ISD direction set");
   std::vector<float> grouped = groupWeightsByFour(table);
   // Uniform texel buffers, not storage buffers: llvmpipe (Mesa 22.3) reads a storage buffer
-  // lane by lane behind a branch per component, a texel fetch as a plain vector gather, and these
-  // per-pixel gathers were about a third of the pass (docs/results.md "Time").
+  // lane by lane behind two branches per component, a texel fetch as a plain vector gather; the
+  // pass gathers 16 vec4 per direction (docs/method.md, "Three lavapipe limits").
   weights_ = gpu::Buffer::createWithData(context, grouped.data(), grouped.size() * sizeof(float),
                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
   weights_view_ = gpu::createTexelBufferView(context, weights_, VK_FORMAT_R32G32B32A32_SFLOAT, 4 * sizeof(float),

@@ -78,14 +78,14 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env) {
         glsl << "    { float q_next = fma(" << literal(alpha) << " * z, q, -q_prev); q_prev = q; q = q_next; }\n";
       }
       const int centre = l * (l + 1);
-      auto unscaled = [&](const std::array<double, 3>& e) {
+      auto over_scale = [&](const std::array<double, 3>& e) {  // e / s_l, for the scaled q~_l
         return vec3Literal({e[0] / scale[l], e[1] / scale[l], e[2] / scale[l]});
       };
       if (m == 0)
-        glsl << "    bands[" << l << "] = fma(vec3(q), " << unscaled(env.rgb[centre]) << ", bands[" << l << "]);\n";
+        glsl << "    bands[" << l << "] = fma(vec3(q), " << over_scale(env.rgb[centre]) << ", bands[" << l << "]);\n";
       else
-        glsl << "    bands[" << l << "] = fma(vec3(q * c" << m << "), " << unscaled(env.rgb[centre + m]) << ", fma(vec3(q * s"
-             << m << "), " << unscaled(env.rgb[centre - m]) << ", bands[" << l << "]));\n";
+        glsl << "    bands[" << l << "] = fma(vec3(q * c" << m << "), " << over_scale(env.rgb[centre + m]) << ", fma(vec3(q * s"
+             << m << "), " << over_scale(env.rgb[centre - m]) << ", bands[" << l << "]));\n";
     }
     glsl << "  }\n";
   }
