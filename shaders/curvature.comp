@@ -32,6 +32,9 @@ layout(set = 0, binding = kBindingCurvatureNormal, rgba32f) uniform readonly ima
 layout(set = 0, binding = kBindingCurvatureAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
 layout(set = 0, binding = kBindingCurvatureFinePosition, rgba32f) uniform readonly image2D fine_position;
 layout(set = 0, binding = kBindingCurvatureFineNormal, rgba32f) uniform readonly image2D fine_normal;
+layout(set = 0, binding = kBindingCurvatureFineCentre, rgba32f) uniform writeonly image2D fine_centre;
+layout(set = 0, binding = kBindingCurvatureFineDx, rgba32f) uniform writeonly image2D fine_dx;
+layout(set = 0, binding = kBindingCurvatureFineDy, rgba32f) uniform writeonly image2D fine_dy;
 layout(set = 0, binding = kBindingKernelAxis, rgba32f) uniform writeonly image2D kernel_axis;
 layout(set = 0, binding = kBindingKernelMajor, rgba32f) uniform writeonly image2D kernel_major;
 layout(set = 0, binding = kBindingNormalDx, rgba32f) uniform writeonly image2D normal_dx;
@@ -134,8 +137,15 @@ Footprint fineFootprint(ivec2 pixel, float surface_id, inout SampleKernel k) {
   for (int s = 0; s < 4; ++s) {
     ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
     vec4 position = imageLoad(fine_position, fine_pixel);
-    if (position.w != surface_id) continue;
+    if (position.w != surface_id) {
+      imageStore(fine_centre, fine_pixel, vec4(0.0));  // not on this pixel's surface: the residual skips it
+      continue;
+    }
     SampleKernel fk = sampleKernel(true, fine_pixel, position, imageLoad(fine_normal, fine_pixel).xyz);
+    // The residual integrates over each half-pixel parallelogram itself (residual.comp).
+    imageStore(fine_centre, fine_pixel, vec4(fk.centre, 1.0));
+    imageStore(fine_dx, fine_pixel, vec4(fk.dr_dx, 0.0));
+    imageStore(fine_dy, fine_pixel, vec4(fk.dr_dy, 0.0));
     centres[count] = fk.centre;
     dxs[count] = fk.dr_dx;
     dys[count] = fk.dr_dy;

@@ -68,6 +68,11 @@ ISD_CONST(int, kBindingCurvaturePaths, 11);  // std430 uint[]: adaptive path per
 // The 2x G-buffer of `--footprint 2x` (the frame's own G-buffer images when the scale is 1).
 ISD_CONST(int, kBindingCurvatureFinePosition, 12);
 ISD_CONST(int, kBindingCurvatureFineNormal, 13);
+// out, 2x only, per fine pixel: its half-pixel kernel (xyz = centre, w = 1 on the frame pixel's
+// surface, 0 off it) and its dr/dx, dr/dy per fine pixel, for the residual's four footprints.
+ISD_CONST(int, kBindingCurvatureFineCentre, 14);
+ISD_CONST(int, kBindingCurvatureFineDx, 15);
+ISD_CONST(int, kBindingCurvatureFineDy, 16);
 
 // Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
 // the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
@@ -165,9 +170,15 @@ ISD_CONST(int, kBindingResidualDy, 2);          // dr/dy
 ISD_CONST(int, kBindingResidualAlbedo, 3);
 ISD_CONST(int, kBindingResidualMap, 4);         // sampler2D: E - E_L, equirect, mip-mapped
 ISD_CONST(int, kBindingResidualOutput, 5);      // read-write: the ISD result, residual added
+ISD_CONST(int, kBindingResidualFineCentre, 6);  // 2x: the curvature pass's half-pixel kernels
+ISD_CONST(int, kBindingResidualFineDx, 7);
+ISD_CONST(int, kBindingResidualFineDy, 8);
 
 ISD_STRUCT(ResidualPush) {
-  vec4 map;  // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level
+  // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level;
+  // z, w = level 0's width and height (texels)
+  vec4 map;
+  ivec4 footprint;  // x = footprint scale: 1, the pixel's parallelogram; 2, its four half-pixel ones
 };
 
 // Tonemap and FXAA passes (set 0).

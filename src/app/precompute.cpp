@@ -1,6 +1,8 @@
 #include "app/precompute.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -12,6 +14,14 @@
 #include "render/residual_pass.h"
 
 namespace isd::app {
+namespace {
+
+// Bright residual detail (render/residual_detail.h) is where level 1 misses level 0 by more than
+// this many mean radiances: on the default sky the sun and not the horizon (measured: 0.03 % of
+// the sphere against 2.9 % at 1x the mean).
+constexpr double kBrightDetailFactor = 10.0;
+
+}  // namespace
 
 Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap, const scene::Scene& scene,
                        render::RenderSettings& settings) {
@@ -88,6 +98,17 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
     std::printf("residual E - E_L (%dx%d): %s in %.1f ms\n", settings.residual->width, settings.residual->height,
                 report.text.c_str(), report.ms);
     result.ms += report.ms;
+    // Taps closer than a texel where level 1 misses the residual by more than kBrightDetailFactor x
+    // the mean radiance (a light inside a texel); adaptive runs also space them by a coarse mip
+    // level wherever that level is the residual to within the adaptive tolerance of the mean.
+    const std::array<double, 3>& dc = result.band_limited.coefficients.rgb[0];
+    const double mean = std::max(0.0, (0.2126 * dc[0] + 0.7152 * dc[1] + 0.0722 * dc[2]) / (2.0 * std::sqrt(M_PI)));
+    settings.residual_detail.bright = static_cast<float>(kBrightDetailFactor * mean);
+    if (options.adaptive != "off")
+      settings.residual_detail.smooth = static_cast<float>(options.adaptive_params.tolerance * mean);
+    std::printf("residual taps: denser than a texel where level 1 misses by > %.4g, by a coarse level where within "
+                "%.4g (mean radiance %.4g)\n",
+                settings.residual_detail.bright, settings.residual_detail.smooth, mean);
   }
   if (options.adaptive != "off") {
     render::AdaptiveIsdTiming adaptive_timing;

@@ -24,6 +24,12 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   reflection_dx_ = gpu::Image(context, width, height, format, usage);
   reflection_dy_ = gpu::Image(context, width, height, format, usage);
   gpu::makeGeneral(context, {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_});
+  fine_ = fine_gbuffer != nullptr;
+  if (fine_) {
+    for (gpu::Image* image : {&fine_centre_, &fine_dx_, &fine_dy_})
+      *image = gpu::Image(context, 2 * width, 2 * height, format, usage);
+    gpu::makeGeneral(context, {&fine_centre_, &fine_dx_, &fine_dy_});
+  }
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   std::vector<uint32_t> path_of_cell{0};
@@ -39,7 +45,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   paths_ = gpu::Buffer::createWithData(context, path_of_cell.data(), path_of_cell.size() * sizeof(uint32_t),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
-  const std::array<VkDescriptorSetLayoutBinding, 14> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 17> bindings{{
       computeBinding(shared::kBindingCurvatureUniforms, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER),
       computeBinding(shared::kBindingCurvaturePosition, storage),
       computeBinding(shared::kBindingCurvatureNormal, storage),
@@ -54,6 +60,9 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
       computeBinding(shared::kBindingCurvaturePaths, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingCurvatureFinePosition, storage),
       computeBinding(shared::kBindingCurvatureFineNormal, storage),
+      computeBinding(shared::kBindingCurvatureFineCentre, storage),
+      computeBinding(shared::kBindingCurvatureFineDx, storage),
+      computeBinding(shared::kBindingCurvatureFineDy, storage),
   }};
   pass_ = ComputePass(context, kSpirv_curvature_comp, bindings, sizeof(shared::CurvaturePush));
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -66,6 +75,10 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   const GbufferPass& fine = fine_gbuffer ? *fine_gbuffer : gbuffer;
   set.writeImage(shared::kBindingCurvatureFinePosition, storage, fine.position().view(), general);
   set.writeImage(shared::kBindingCurvatureFineNormal, storage, fine.normal().view(), general);
+  // At 1x the shader never touches the fine kernel images; the frame's own stand in for them.
+  set.writeImage(shared::kBindingCurvatureFineCentre, storage, (fine_ ? fine_centre_ : reflection_dx_).view(), general);
+  set.writeImage(shared::kBindingCurvatureFineDx, storage, (fine_ ? fine_dx_ : reflection_dx_).view(), general);
+  set.writeImage(shared::kBindingCurvatureFineDy, storage, (fine_ ? fine_dy_ : reflection_dx_).view(), general);
   set.writeImage(shared::kBindingKernelAxis, storage, kernel_axis_.view(), general);
   set.writeImage(shared::kBindingKernelMajor, storage, kernel_major_.view(), general);
   set.writeImage(shared::kBindingNormalDx, storage, normal_dx_.view(), general);

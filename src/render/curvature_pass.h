@@ -35,12 +35,19 @@ class CurvaturePass {
   const gpu::Image& normalDy() const { return normal_dy_; }
   const gpu::Image& reflectionDx() const { return reflection_dx_; }
   const gpu::Image& reflectionDy() const { return reflection_dy_; }
+  // With the 2x G-buffer, per fine pixel: its half-pixel kernel centre (w = 1 on the frame
+  // pixel's surface, else 0) and its dr/dx, dr/dy per fine pixel. Null with the 1x footprint.
+  const gpu::Image* fineCentre() const { return fine_ ? &fine_centre_ : nullptr; }
+  const gpu::Image* fineDx() const { return fine_ ? &fine_dx_ : nullptr; }
+  const gpu::Image* fineDy() const { return fine_ ? &fine_dy_ : nullptr; }
 
  private:
   const PixelLists& lists_;
   shared::CurvaturePush push_{};
   gpu::Buffer paths_;
   gpu::Image kernel_axis_, kernel_major_, normal_dx_, normal_dy_, reflection_dx_, reflection_dy_;
+  bool fine_ = false;
+  gpu::Image fine_centre_, fine_dx_, fine_dy_;
   ComputePass pass_;
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "render/residual_detail.h"
 #include "shaders/residual_comp.spv.h"
 #include "sh/sh_projection.h"
 
@@ -45,9 +46,15 @@ std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image) {
 }
 
 ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                           const gpu::Image& output, const ImageRGB& residual)
+                           const gpu::Image& output, const ImageRGB& residual,
+                           const ResidualDetailThresholds& detail_thresholds)
     : width_(output.width()), height_(output.height()) {
-  const std::vector<std::vector<float>> levels = equirectMipChain(residual);
+  std::vector<std::vector<float>> levels = equirectMipChain(residual);
+  // The alpha channel, which no tap reads, carries the detail levels the pass spaces its taps by.
+  const std::vector<std::vector<int8_t>> detail =
+      residualDetailLevels(levels, residual.width, residual.height, detail_thresholds);
+  for (size_t j = 0; j < levels.size(); ++j)
+    for (size_t i = 0; i < detail[j].size(); ++i) levels[j][4 * i + 3] = static_cast<float>(detail[j][i]);
   map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
                     VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                     static_cast<uint32_t>(levels.size()));
@@ -55,16 +62,22 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
   sampler_ = gpu::createSampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
                                 VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f, static_cast<float>(levels.size() - 1));
   push_.map = glm::vec4(static_cast<float>(M_PI) / static_cast<float>(residual.height),
-                        static_cast<float>(levels.size() - 1), 0.0f, 0.0f);
+                        static_cast<float>(levels.size() - 1), static_cast<float>(residual.width),
+                        static_cast<float>(residual.height));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
+  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, 0, 0);
+
+  const std::array<VkDescriptorSetLayoutBinding, 9> bindings{{
       computeBinding(shared::kBindingResidualReflection, storage),
       computeBinding(shared::kBindingResidualDx, storage),
       computeBinding(shared::kBindingResidualDy, storage),
       computeBinding(shared::kBindingResidualAlbedo, storage),
       computeBinding(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER),
       computeBinding(shared::kBindingResidualOutput, storage),
+      computeBinding(shared::kBindingResidualFineCentre, storage),
+      computeBinding(shared::kBindingResidualFineDx, storage),
+      computeBinding(shared::kBindingResidualFineDy, storage),
   }};
   pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -76,6 +89,11 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
   set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
   set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
+  // At 1x the shader reads no half-pixel kernels; the frame's dr/dx image stands in for them.
+  const gpu::Image& stand_in = curvature.reflectionDx();
+  set.writeImage(shared::kBindingResidualFineCentre, storage, (curvature.fineCentre() ? *curvature.fineCentre() : stand_in).view(), general);
+  set.writeImage(shared::kBindingResidualFineDx, storage, (curvature.fineDx() ? *curvature.fineDx() : stand_in).view(), general);
+  set.writeImage(shared::kBindingResidualFineDy, storage, (curvature.fineDy() ? *curvature.fineDy() : stand_in).view(), general);
 }
 
 void ResidualPass::record(VkCommandBuffer cmd) const {

@@ -9,6 +9,7 @@
 #include "render/compute_pass.h"
 #include "render/curvature_pass.h"
 #include "render/gbuffer_pass.h"
+#include "render/residual_detail.h"
 #include "shared.h"
 
 namespace isd::render {
@@ -20,10 +21,13 @@ ImageRGB residualImage(const ImageRGB& envmap, const sh::ShCoefficientsRGB& band
 // the 2x2 box average of the level above (edge texels repeated where a size is odd).
 std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image);
 
+// detail_thresholds (render/residual_detail.h): where the pass may space its taps by a coarse
+// mip level, and where it must space them closer than a texel.
 class ResidualPass {
  public:
   ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-               const gpu::Image& output, const ImageRGB& residual);
+               const gpu::Image& output, const ImageRGB& residual,
+               const ResidualDetailThresholds& detail_thresholds);
   void record(VkCommandBuffer cmd) const;
 
  private:
