@@ -3,14 +3,20 @@
 // reproduces the full-resolution lookup, a constant envmap comes back unchanged, and along a sweep
 // of footprints every band is attenuated once and only once (the part of a band ISD takes and the
 // part the residual takes add up to the whole band, with a loss that grows smoothly with width).
+// With the 2x G-buffer the four half-pixel footprints must tile a flat mirror's pixel, and on the
+// default scene the 2x hybrid must beat SSAA 4x4 against SSAA 16x16 (issue 7's target).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "app/precompute.h"
+#include "content/default_envmap.h"
+#include "content/default_scene.h"
+#include "core/image_metrics.h"
 #include "image/render_fixture.h"
 #include "render/camera_setup.h"
 #include "render/renderer.h"
+#include "scene/gltf_loader.h"
 #include "sh/frame.h"
 #include "sh/sh_eval.h"
 #include "sh/sh_projection.h"
@@ -25,7 +31,8 @@ struct Hybrid {
 
 // Renders `scene` with the hybrid, the full-envmap lookup (`none`, same renderer) and SH-only ISD.
 Hybrid renderHybrid(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera, int width,
-                    int height, const std::string& adaptive, sh::Window window = sh::kDefaultWindow) {
+                    int height, const std::string& adaptive, sh::Window window = sh::kDefaultWindow,
+                    int footprint_scale = 1) {
   app::PrecomputeOptions options;
   options.isd = true;
   options.env_full = true;
@@ -34,6 +41,7 @@ Hybrid renderHybrid(const scene::Scene& scene, const ImageRGB& envmap, const sce
   render::RenderSettings settings;
   settings.width = width;
   settings.height = height;
+  settings.footprint_scale = footprint_scale;
   const app::Precomputed pre = app::precompute(options, envmap, scene, settings);
   render::Renderer renderer(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
   const render::CameraFrame frame = render::makeCameraFrame(camera, width, height, 0.01f);
@@ -80,6 +88,65 @@ TEST(Hybrid, FlatMirrorReproducesTheFullEnvmapLookup) {
               sh_error);
   ASSERT_GT(sh_error, 0.01);  // the envmap has detail E_15 cannot hold
   EXPECT_LT(hybrid_error, 0.1 * sh_error);
+}
+
+// With the 2x G-buffer the residual integrates four half-pixel parallelograms, each through its
+// own sample's Jacobian. On a flat mirror the Jacobian barely changes across a pixel, so the four
+// tile the pixel's own parallelogram and the 2x hybrid must agree with the 1x one, up to where
+// the taps fall (their count and density follow each box's size). Bound: 8% of the detail SH-only
+// ISD loses. Measured 4%; with the half-pixel boxes twice their size, 12%.
+TEST(Hybrid, HalfPixelFootprintsTileAFlatMirrorsPixel) {
+  const glm::vec3 corners[4] = {{-3, -1, 3}, {3, -1, 3}, {3, -1, -3}, {-3, -1, -3}};
+  const scene::Scene quad = makeQuadScene(corners, glm::vec3(0, 1, 0), glm::vec3(1.0f));
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.2f, 2.5f);
+  camera.target = glm::vec3(0.0f, -0.8f, -1.0f);
+  // Few pixels, so that footprints span several texels of the 512-wide map.
+  const Hybrid one = renderHybrid(quad, makeTestEnvmap(512), camera, 48, 36, "on", sh::kDefaultWindow, 1);
+  const Hybrid two = renderHybrid(quad, makeTestEnvmap(512), camera, 48, 36, "on", sh::kDefaultWindow, 2);
+  const double difference = rmsOverMirror(two.image, one.image, one.kernel);
+  const double sh_error = rmsOverMirror(one.sh_only, one.image, one.kernel);
+  std::printf("flat mirror, 2x against 1x hybrid: RMS %.5f (SH-only ISD against the hybrid: %.5f)\n", difference,
+              sh_error);
+  ASSERT_GT(sh_error, 0.01);
+  EXPECT_LT(difference, 0.08 * sh_error);
+}
+
+// The issue's accuracy target on the default scene (sky with a small sun), all methods on the
+// full envmap: against SSAA 16x16, the 2x hybrid's interior-mirror RMSE is below SSAA 4x4's.
+// Measured at 240x180: SSAA 4x4 0.476, hybrid 0.385 (1x) and 0.138 (2x); the bound asks for 60%
+// of SSAA 4x4's.
+TEST(Hybrid, TwoTimesFootprintBeatsSupersampling4x4OnTheDefaultScene) {
+  const std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
+  const scene::Scene scene = scene::loadGltfFromMemory(glb, ".", "default scene");
+  const ImageRGB envmap = content::makeDefaultEnvmap(1024);
+  const int width = 240, height = 180;
+  ImageRGB hybrid[2], mask, reference, ssaa4;
+  for (int scale = 1; scale <= 2; ++scale) {
+    app::PrecomputeOptions options;
+    options.isd = true;
+    options.env_full = true;
+    render::RenderSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.footprint_scale = scale;
+    const app::Precomputed pre = app::precompute(options, envmap, scene, settings);
+    render::Renderer renderer(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+    const render::CameraFrame frame = render::makeCameraFrame(scene.cameras.at(0), width, height, 0.01f);
+    hybrid[scale - 1] = renderer.render(frame, {render::Method::kIsd, 1});
+    if (scale == 1) {
+      mask = renderer.readKernelImages().interior_mirror;
+      ssaa4 = renderer.render(frame, {render::Method::kSsaa, 4});
+      reference = renderer.render(frame, {render::Method::kSsaa, 16});
+    }
+  }
+  const ImageError s4 = compareImages(reference, ssaa4, &mask, 1.0f);
+  const ImageError one = compareImages(reference, hybrid[0], &mask, 1.0f);
+  const ImageError two = compareImages(reference, hybrid[1], &mask, 1.0f);
+  std::printf("interior mirror RMSE vs SSAA16 (full envmap, %zu px): SSAA 4x4 %.4f, hybrid 1x %.4f, 2x %.4f\n",
+              two.pixels, s4.rmse_linear, one.rmse_linear, two.rmse_linear);
+  ASSERT_GT(two.pixels, 10000u);
+  EXPECT_LT(two.rmse_linear, 0.6 * s4.rmse_linear);
 }
 
 // E_L of a constant is the constant (the projection is exact for it) and the residual is zero.
