@@ -4,13 +4,17 @@
   SSAA 16x16 reference of *its own* E_L (a different L is a different band-limited envmap, so
   errors are only comparable within one L);
 - every pair: each shared scene with each shared envmap at a small size, the few methods the
-  targets name (none, SSAA 4x4, adaptive and plain ISD at L = 15), so no pair is left unmeasured.
+  targets name (none, SSAA 4x4, adaptive and plain ISD at L = 15), so no pair is left unmeasured;
+  and the same pairs with `--env-mode full` (none, SSAA 4x4, the hybrid with the 1x and the 2x
+  footprint, against SSAA 16x16 of the full envmap).
 """
 import os
 
 DEGREE_METHODS = [("none", ["--method", "none"], 3), ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 1),
                   ("isd", ["--method", "isd"], 3), ("isd-plain", ["--method", "isd", "--adaptive", "off"], 3)]
 PAIR_METHODS = DEGREE_METHODS
+FULL_PAIR_METHODS = [("none", ["--method", "none"], 1), ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 1),
+                     ("isd", ["--method", "isd"], 3), ("isd-2x", ["--method", "isd", "--footprint", "2x"], 3)]
 
 
 def scene_files(shared):
@@ -57,9 +61,12 @@ def run_pairs(render, metrics, shared, out, width, height):
         render(f"pair{s}_mask", ["--scene", scene_path], ["--method", "isd"], 1, width, height, ["--aov", aov])
         for e, (env_name, env_path) in enumerate(envmaps):
             print(f"pair {s * len(envmaps) + e + 1}/{len(scenes) * len(envmaps)}: {scene_name} + {env_name}", flush=True)
-            table = _table(render, metrics, f"pair{s}_{e}_", ["--scene", scene_path, "--env", env_path], PAIR_METHODS,
-                           width, height, os.path.join(aov, "interior_mirror.exr"))
-            rows.append(dict(scene=scene_name, envmap=env_name, rows=table))
+            scene_args = ["--scene", scene_path, "--env", env_path]
+            mask = os.path.join(aov, "interior_mirror.exr")
+            table = _table(render, metrics, f"pair{s}_{e}_", scene_args, PAIR_METHODS, width, height, mask)
+            full = _table(render, metrics, f"pair{s}_{e}_full_", scene_args + ["--env-mode", "full"], FULL_PAIR_METHODS,
+                          width, height, mask)
+            rows.append(dict(scene=scene_name, envmap=env_name, rows=table, full_rows=full))
     return rows
 
 
@@ -86,4 +93,20 @@ def pair_lines(pairs, width, height):
         lines.append(f"| {pair['scene']} | {pair['envmap']} | {cell('none')} | {cell('ssaa4')} | {cell('isd')} | "
                      f"{cell('isd-plain')} | {'yes' if by['isd']['rmse_mask'] < by['ssaa4']['rmse_mask'] else 'no'} | "
                      f"{by['ssaa16']['ms'] / by['isd']['ms']:.1f}x |")
+    lines.append("")
+    if not all("full_rows" in pair for pair in pairs):
+        return lines
+    lines += [f"## Every shared scene with every shared envmap, `--env-mode full` ({width}x{height}, L = 15)", "",
+              "RMSE against SSAA 16x16 of the full envmap, interior mirror pixels / all pixels, frame ms in brackets. "
+              "*hybrid* is adaptive ISD of E_L plus the filtered residual (`--method isd --env-mode full`), *2x* the "
+              "same with `--footprint 2x`; the last column says which hybrids are below SSAA 4x4 on both errors.", "",
+              "| scene | envmap | none | SSAA 4x4 | hybrid | hybrid 2x | below SSAA4 |",
+              "|---|---|---:|---:|---:|---:|:---:|"]
+    for pair in pairs:
+        by = {r["method"]: r for r in pair["full_rows"]}
+        cell = lambda m: f"{by[m]['rmse_mask']:.3f} / {by[m]['rmse']:.3f} ({by[m]['ms']:.0f})"
+        below = [name for name, m in (("1x", "isd"), ("2x", "isd-2x"))
+                 if by[m]["rmse_mask"] < by["ssaa4"]["rmse_mask"] and by[m]["rmse"] < by["ssaa4"]["rmse"]]
+        lines.append(f"| {pair['scene']} | {pair['envmap']} | {cell('none')} | {cell('ssaa4')} | {cell('isd')} | "
+                     f"{cell('isd-2x')} | {', '.join(below) or 'neither'} |")
     return lines + [""]
