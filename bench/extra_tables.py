@@ -81,19 +81,26 @@ def degree_lines(name, degrees):
     return lines + [""]
 
 
+def _pair_table(pairs, key, methods, cell, extra_cells):
+    """One row per pair: scene, envmap, `cell(row)` of each method, then `extra_cells(by_method)`."""
+    lines = []
+    for pair in pairs:
+        by = {r["method"]: r for r in pair[key]}
+        cells = [cell(by[m]) for m in methods] + extra_cells(by)
+        lines.append(f"| {pair['scene']} | {pair['envmap']} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def pair_lines(pairs, width, height):
     lines = [f"## Every shared scene with every shared envmap ({width}x{height}, `--env-mode sh`, L = 15)", "",
              "Interior mirror RMSE against SSAA 16x16, frame ms in brackets. *ISD < SSAA4* says whether adaptive ISD's "
              "error is below SSAA 4x4's; *speed-up* is SSAA 16x16's time over adaptive ISD's.", "",
              "| scene | envmap | none | SSAA 4x4 | ISD adaptive | ISD plain | ISD < SSAA4 | speed-up vs SSAA16 |",
              "|---|---|---:|---:|---:|---:|:---:|---:|"]
-    for pair in pairs:
-        by = {r["method"]: r for r in pair["rows"]}
-        cell = lambda m: f"{by[m]['rmse_mask']:.4f} ({by[m]['ms']:.0f})"
-        lines.append(f"| {pair['scene']} | {pair['envmap']} | {cell('none')} | {cell('ssaa4')} | {cell('isd')} | "
-                     f"{cell('isd-plain')} | {'yes' if by['isd']['rmse_mask'] < by['ssaa4']['rmse_mask'] else 'no'} | "
-                     f"{by['ssaa16']['ms'] / by['isd']['ms']:.1f}x |")
-    lines.append("")
+    lines += _pair_table(pairs, "rows", ("none", "ssaa4", "isd", "isd-plain"),
+                         lambda r: f"{r['rmse_mask']:.4f} ({r['ms']:.0f})",
+                         lambda by: ["yes" if by["isd"]["rmse_mask"] < by["ssaa4"]["rmse_mask"] else "no",
+                                     f"{by['ssaa16']['ms'] / by['isd']['ms']:.1f}x"])
     if not all("full_rows" in pair for pair in pairs):
         return lines
     lines += [f"## Every shared scene with every shared envmap, `--env-mode full` ({width}x{height}, L = 15)", "",
@@ -102,11 +109,10 @@ def pair_lines(pairs, width, height):
               "same with `--footprint 2x`; the last column says which hybrids are below SSAA 4x4 on both errors.", "",
               "| scene | envmap | none | SSAA 4x4 | hybrid | hybrid 2x | below SSAA4 |",
               "|---|---|---:|---:|---:|---:|:---:|"]
-    for pair in pairs:
-        by = {r["method"]: r for r in pair["full_rows"]}
-        cell = lambda m: f"{by[m]['rmse_mask']:.3f} / {by[m]['rmse']:.3f} ({by[m]['ms']:.0f})"
-        below = [name for name, m in (("1x", "isd"), ("2x", "isd-2x"))
+
+    def below(by):
+        names = [name for name, m in (("1x", "isd"), ("2x", "isd-2x"))
                  if by[m]["rmse_mask"] < by["ssaa4"]["rmse_mask"] and by[m]["rmse"] < by["ssaa4"]["rmse"]]
-        lines.append(f"| {pair['scene']} | {pair['envmap']} | {cell('none')} | {cell('ssaa4')} | {cell('isd')} | "
-                     f"{cell('isd-2x')} | {', '.join(below) or 'neither'} |")
-    return lines + [""]
+        return [", ".join(names) or "neither"]
+    return lines + _pair_table(pairs, "full_rows", ("none", "ssaa4", "isd", "isd-2x"),
+                               lambda r: f"{r['rmse_mask']:.3f} / {r['rmse']:.3f} ({r['ms']:.0f})", below)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "app/precompute.h"
 #include "content/default_envmap.h"
@@ -29,28 +30,41 @@ struct Hybrid {
   render::KernelImages kernel;
 };
 
-// Renders `scene` with the hybrid, the full-envmap lookup (`none`, same renderer) and SH-only ISD.
-Hybrid renderHybrid(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera, int width,
-                    int height, const std::string& adaptive, sh::Window window = sh::kDefaultWindow,
-                    int footprint_scale = 1) {
+// A renderer set up as `isd render --method isd --env-mode full` sets one up (it shades with the
+// full envmap itself).
+struct FullMode {
+  render::RenderSettings settings;
+  std::unique_ptr<render::Renderer> renderer;
+};
+
+FullMode fullModeRenderer(const scene::Scene& scene, const ImageRGB& envmap, int width, int height,
+                          const std::string& adaptive, sh::Window window, int footprint_scale) {
   app::PrecomputeOptions options;
   options.isd = true;
   options.env_full = true;
   options.adaptive = adaptive;
   options.window = window;
-  render::RenderSettings settings;
-  settings.width = width;
-  settings.height = height;
-  settings.footprint_scale = footprint_scale;
-  const app::Precomputed pre = app::precompute(options, envmap, scene, settings);
-  render::Renderer renderer(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+  FullMode mode;
+  mode.settings.width = width;
+  mode.settings.height = height;
+  mode.settings.footprint_scale = footprint_scale;
+  app::precompute(options, envmap, scene, mode.settings);
+  mode.renderer = std::make_unique<render::Renderer>(sharedContext(), scene, envmap, mode.settings);
+  return mode;
+}
+
+// Renders `scene` with the hybrid, the full-envmap lookup (`none`, same renderer) and SH-only ISD.
+Hybrid renderHybrid(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera, int width,
+                    int height, const std::string& adaptive, sh::Window window = sh::kDefaultWindow,
+                    int footprint_scale = 1) {
+  FullMode mode = fullModeRenderer(scene, envmap, width, height, adaptive, window, footprint_scale);
   const render::CameraFrame frame = render::makeCameraFrame(camera, width, height, 0.01f);
   Hybrid result;
-  result.image = renderer.render(frame, {render::Method::kIsd, 1});
-  result.kernel = renderer.readKernelImages();
-  result.lookup = renderer.render(frame, {render::Method::kNone, 1});
-  settings.residual.reset();
-  render::Renderer sh_only(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+  result.image = mode.renderer->render(frame, {render::Method::kIsd, 1});
+  result.kernel = mode.renderer->readKernelImages();
+  result.lookup = mode.renderer->render(frame, {render::Method::kNone, 1});
+  mode.settings.residual.reset();
+  render::Renderer sh_only(sharedContext(), scene, envmap, mode.settings);
   result.sh_only = sh_only.render(frame, {render::Method::kIsd, 1});
   return result;
 }
@@ -123,21 +137,13 @@ TEST(Hybrid, TwoTimesFootprintBeatsSupersampling4x4OnTheDefaultScene) {
   const int width = 240, height = 180;
   ImageRGB hybrid[2], mask, reference, ssaa4;
   for (int scale = 1; scale <= 2; ++scale) {
-    app::PrecomputeOptions options;
-    options.isd = true;
-    options.env_full = true;
-    render::RenderSettings settings;
-    settings.width = width;
-    settings.height = height;
-    settings.footprint_scale = scale;
-    const app::Precomputed pre = app::precompute(options, envmap, scene, settings);
-    render::Renderer renderer(sharedContext(), scene, pre.shadingEnvmap(envmap), settings);
+    FullMode mode = fullModeRenderer(scene, envmap, width, height, "on", sh::kDefaultWindow, scale);
     const render::CameraFrame frame = render::makeCameraFrame(scene.cameras.at(0), width, height, 0.01f);
-    hybrid[scale - 1] = renderer.render(frame, {render::Method::kIsd, 1});
+    hybrid[scale - 1] = mode.renderer->render(frame, {render::Method::kIsd, 1});
     if (scale == 1) {
-      mask = renderer.readKernelImages().interior_mirror;
-      ssaa4 = renderer.render(frame, {render::Method::kSsaa, 4});
-      reference = renderer.render(frame, {render::Method::kSsaa, 16});
+      mask = mode.renderer->readKernelImages().interior_mirror;
+      ssaa4 = mode.renderer->render(frame, {render::Method::kSsaa, 4});
+      reference = mode.renderer->render(frame, {render::Method::kSsaa, 16});
     }
   }
   const ImageError s4 = compareImages(reference, ssaa4, &mask, 1.0f);
