@@ -137,15 +137,17 @@ Footprint fineFootprint(ivec2 pixel, float surface_id, inout SampleKernel k) {
   for (int s = 0; s < 4; ++s) {
     ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
     vec4 position = imageLoad(fine_position, fine_pixel);
+    bool keep = push.outputs.x != 0;  // the residual integrates each half-pixel box itself (residual.comp)
     if (position.w != surface_id) {
-      imageStore(fine_centre, fine_pixel, vec4(0.0));  // not on this pixel's surface: the residual skips it
+      if (keep) imageStore(fine_centre, fine_pixel, vec4(0.0));  // off this pixel's surface: the residual skips it
       continue;
     }
     SampleKernel fk = sampleKernel(true, fine_pixel, position, imageLoad(fine_normal, fine_pixel).xyz);
-    // The residual integrates over each half-pixel parallelogram itself (residual.comp).
-    imageStore(fine_centre, fine_pixel, vec4(fk.centre, 1.0));
-    imageStore(fine_dx, fine_pixel, vec4(fk.dr_dx, 0.0));
-    imageStore(fine_dy, fine_pixel, vec4(fk.dr_dy, 0.0));
+    if (keep) {
+      imageStore(fine_centre, fine_pixel, vec4(fk.centre, 1.0));
+      imageStore(fine_dx, fine_pixel, vec4(fk.dr_dx, 0.0));
+      imageStore(fine_dy, fine_pixel, vec4(fk.dr_dy, 0.0));
+    }
     centres[count] = fk.centre;
     dxs[count] = fk.dr_dx;
     dys[count] = fk.dr_dy;

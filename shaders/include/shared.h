@@ -153,6 +153,7 @@ ISD_STRUCT(CurvaturePush) {
   ivec4 paths;      // x = 1: append each pixel to list kFirstPathList + path; y = sigma cells, z = aspect cells;
                     // w = footprint scale: 1 (the frame's G-buffer) or 2 (a 2x G-buffer, four samples per pixel)
   vec4 path_grid;   // x = ln sigma_min, y = ln sigma step (cell i: [min + i step, min + (i+1) step))
+  ivec4 outputs;    // x = 1: write the 2x half-pixel kernels (kBindingCurvatureFineCentre..Dy) for the residual
 };
 
 // Cube-map baseline pass (set 0): textureGrad with the analytic reflection derivatives.

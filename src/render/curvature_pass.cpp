@@ -13,7 +13,7 @@ namespace isd::render {
 
 CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const GbufferPass* fine_gbuffer,
                              const gpu::Buffer& uniforms, uint32_t width, uint32_t height, const PixelLists& lists,
-                             const sh::AdaptivePathTable* paths)
+                             const sh::AdaptivePathTable* paths, bool half_pixel_kernels)
     : lists_(lists) {
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   const VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
@@ -24,7 +24,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   reflection_dx_ = gpu::Image(context, width, height, format, usage);
   reflection_dy_ = gpu::Image(context, width, height, format, usage);
   gpu::makeGeneral(context, {&kernel_axis_, &kernel_major_, &normal_dx_, &normal_dy_, &reflection_dx_, &reflection_dy_});
-  fine_ = fine_gbuffer != nullptr;
+  fine_ = fine_gbuffer != nullptr && half_pixel_kernels;
   if (fine_) {
     for (gpu::Image* image : {&fine_centre_, &fine_dx_, &fine_dy_})
       *image = gpu::Image(context, 2 * width, 2 * height, format, usage);
@@ -42,6 +42,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
     push_.path_grid = glm::vec4(paths->logSigmaMin(), paths->logSigmaStep(), 0.0f, 0.0f);
   }
   push_.paths.w = fine_gbuffer ? 2 : 1;
+  push_.outputs.x = fine_ ? 1 : 0;
   paths_ = gpu::Buffer::createWithData(context, path_of_cell.data(), path_of_cell.size() * sizeof(uint32_t),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
 
@@ -75,7 +76,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   const GbufferPass& fine = fine_gbuffer ? *fine_gbuffer : gbuffer;
   set.writeImage(shared::kBindingCurvatureFinePosition, storage, fine.position().view(), general);
   set.writeImage(shared::kBindingCurvatureFineNormal, storage, fine.normal().view(), general);
-  // At 1x the shader never touches the fine kernel images; the frame's own stand in for them.
+  // Without half-pixel kernels the shader never touches their images; the frame's stand in.
   set.writeImage(shared::kBindingCurvatureFineCentre, storage, (fine_ ? fine_centre_ : reflection_dx_).view(), general);
   set.writeImage(shared::kBindingCurvatureFineDx, storage, (fine_ ? fine_dx_ : reflection_dx_).view(), general);
   set.writeImage(shared::kBindingCurvatureFineDy, storage, (fine_ ? fine_dy_ : reflection_dx_).view(), general);

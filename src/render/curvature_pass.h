@@ -23,9 +23,11 @@ namespace isd::render {
 class CurvaturePass {
  public:
   // `fine_gbuffer`: a G-buffer at twice the size for the 2x footprint, or null for the 1x one.
+  // `half_pixel_kernels`: with it, also keep the four half-pixel kernels per pixel (the residual
+  // pass integrates over them; 12 RGBA32F values per frame pixel).
   CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, const GbufferPass* fine_gbuffer,
                 const gpu::Buffer& uniforms, uint32_t width, uint32_t height, const PixelLists& lists,
-                const sh::AdaptivePathTable* paths);
+                const sh::AdaptivePathTable* paths, bool half_pixel_kernels);
 
   void record(VkCommandBuffer cmd) const;
 
@@ -35,8 +37,8 @@ class CurvaturePass {
   const gpu::Image& normalDy() const { return normal_dy_; }
   const gpu::Image& reflectionDx() const { return reflection_dx_; }
   const gpu::Image& reflectionDy() const { return reflection_dy_; }
-  // With the 2x G-buffer, per fine pixel: its half-pixel kernel centre (w = 1 on the frame
-  // pixel's surface, else 0) and its dr/dx, dr/dy per fine pixel. Null with the 1x footprint.
+  // With the 2x G-buffer and half_pixel_kernels, per fine pixel: its half-pixel kernel centre
+  // (w = 1 on the frame pixel's surface, else 0) and its dr/dx, dr/dy per fine pixel; else null.
   const gpu::Image* fineCentre() const { return fine_ ? &fine_centre_ : nullptr; }
   const gpu::Image* fineDx() const { return fine_ ? &fine_dx_ : nullptr; }
   const gpu::Image* fineDy() const { return fine_ ? &fine_dy_ : nullptr; }

@@ -18,7 +18,9 @@ uint64_t estimateRendererDeviceBytes(const scene::Scene& scene, const ImageRGB& 
   if (settings.isd || settings.cubemap) per_pixel += 6 * kRgba32f;  // the curvature pass's images
   if (settings.fxaa) per_pixel += 2 * kRgba32f;                     // display + FXAA output
   if (settings.footprint_scale == 2 && (settings.isd || settings.cubemap))
-    per_pixel += 4 * (3 * kRgba32f + 4) + 4 * 3 * kRgba32f;         // 2x G-buffer and half-pixel kernels
+    per_pixel += 4 * (3 * kRgba32f + 4);                            // the 2x G-buffer of --footprint 2x
+  if (settings.footprint_scale == 2 && settings.isd && settings.residual)
+    per_pixel += 4 * 3 * kRgba32f;                                  // its half-pixel kernels, for the residual
   per_pixel += 4 * shared::kMaxPixelLists;                          // the compaction lists
   uint64_t bytes = pixels * per_pixel;
 
