@@ -38,9 +38,8 @@ layout(set = 0, binding = kBindingResidualFineDy, rgba32f) uniform readonly imag
 layout(push_constant) uniform Push { ResidualPush push; };
 
 const int kMaxTapsPerAxis = 8;
-// Near bright detail (a light inside a texel; kBrightResidualDetail in residual_detail.h) taps a
-// texel apart misjudge how much of the light the footprint holds: there they are denser.
-const int kBrightDetail = -1;
+// Near bright detail (kResidualBrightDetail: a light inside a texel) taps a texel apart misjudge
+// how much of the light the footprint holds: there they are denser.
 const float kBrightTapsPerTexel = 4.0;
 const int kMaxBrightTapsPerAxis = 16;
 
@@ -83,7 +82,7 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
   float length_x = length(dx), length_y = length(dy);
   // The taps lie within atan(|dx|/2 + |dy|/2) of r (dr/dx and dr/dy are tangent to the unit r).
   int detail = detailLevel(r, 0.5 * (length_x + length_y));
-  bool bright = detail == kBrightDetail;
+  bool bright = detail == kResidualBrightDetail;
   float cell = bright ? texel / kBrightTapsPerTexel : texel * exp2(float(detail));
   int max_taps = (bright ? kMaxBrightTapsPerAxis : kMaxTapsPerAxis) / cap_divisor;
   int nx = clamp(int(ceil(length_x / cell)), 1, max_taps);

@@ -175,6 +175,10 @@ ISD_CONST(int, kBindingResidualFineCentre, 6);  // 2x: the curvature pass's half
 ISD_CONST(int, kBindingResidualFineDx, 7);
 ISD_CONST(int, kBindingResidualFineDy, 8);
 
+// The residual map's alpha (render/residual_detail.h): a detail level k >= 0, or this for bright
+// detail (a light inside a texel), which the pass samples closer than a texel.
+ISD_CONST(int, kResidualBrightDetail, -1);
+
 ISD_STRUCT(ResidualPush) {
   // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level;
   // z, w = level 0's width and height (texels)

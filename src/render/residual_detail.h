@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "shared.h"
+
 namespace isd::render {
 
 // The coarsest level the pass is allowed to sample at. A footprint wider than this level's texel
@@ -15,8 +17,8 @@ namespace isd::render {
 constexpr int kMaxResidualDetailLevel = 8;
 
 // Marks level-0 detail so bright that taps a level-0 texel apart would misjudge it (a light
-// peaking inside a texel): the pass samples it more densely.
-constexpr int8_t kBrightResidualDetail = -1;
+// peaking inside a texel): the pass samples it more densely (the value is shared with the shader).
+constexpr int8_t kBrightResidualDetail = static_cast<int8_t>(shared::kResidualBrightDetail);
 
 struct ResidualDetailThresholds {
   float smooth = 0.0f;  // radiance within which a coarse level may stand for level 0 (<= 0: never)
