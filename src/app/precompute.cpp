@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -92,23 +93,27 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
   result.ms += table_timing.ms;
   if (options.env_full) {
     render::CacheReport report;
-    settings.residual = render::cachedImage(key, "residual_" + band_key, [&] {
+    const ImageRGB residual = render::cachedImage(key, "residual_" + band_key, [&] {
       return render::residualImage(envmap, result.band_limited.coefficients);
     }, &report);
-    std::printf("residual E - E_L (%dx%d): %s in %.1f ms\n", settings.residual->width, settings.residual->height,
-                report.text.c_str(), report.ms);
+    std::printf("residual E - E_L (%dx%d): %s in %.1f ms\n", residual.width, residual.height, report.text.c_str(),
+                report.ms);
     result.ms += report.ms;
     // Taps closer than a texel where level 1 misses the residual by more than kBrightDetailFactor x
     // the mean radiance (a light inside a texel); adaptive runs also space them by a coarse mip
     // level wherever that level is the residual to within the adaptive tolerance of the mean.
+    const auto start = std::chrono::steady_clock::now();
     const std::array<double, 3>& dc = result.band_limited.coefficients.rgb[0];
     const double mean = std::max(0.0, (0.2126 * dc[0] + 0.7152 * dc[1] + 0.0722 * dc[2]) / (2.0 * std::sqrt(M_PI)));
-    settings.residual_detail.bright = static_cast<float>(kBrightDetailFactor * mean);
-    if (options.adaptive != "off")
-      settings.residual_detail.smooth = static_cast<float>(options.adaptive_params.tolerance * mean);
-    std::printf("residual taps: denser than a texel where level 1 misses by > %.4g, by a coarse level where within "
-                "%.4g (mean radiance %.4g)\n",
-                settings.residual_detail.bright, settings.residual_detail.smooth, mean);
+    render::ResidualDetailThresholds thresholds;
+    thresholds.bright = static_cast<float>(kBrightDetailFactor * mean);
+    if (options.adaptive != "off") thresholds.smooth = static_cast<float>(options.adaptive_params.tolerance * mean);
+    settings.residual = render::makeResidualMap(residual, thresholds);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("residual mip chain and detail levels (taps denser than a texel where level 1 misses by > %.4g, by "
+                "a coarse level where within %.4g; mean radiance %.4g) in %.1f ms\n",
+                thresholds.bright, thresholds.smooth, mean, ms);
+    result.ms += ms;
   }
   if (options.adaptive != "off") {
     render::AdaptiveIsdTiming adaptive_timing;

@@ -53,9 +53,7 @@ struct RenderSettings {
   std::optional<CubeFaces> cubemap;  // set to enable Method::kCubemap (curvature + cube-map passes)
   // Full-frequency hybrid: with `isd`, the residual E - E_L (equirect, render/residual_pass.h),
   // integrated over each pixel's footprint and added to ISD's result.
-  std::optional<ImageRGB> residual;
-  // How the residual pass spaces its taps (render/residual_detail.h); zeros: a level-0 texel apart.
-  ResidualDetailThresholds residual_detail;
+  std::optional<ResidualMap> residual;
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   // Where the footprint comes from (isd, cubemap): 1, the frame's G-buffer; 2, a second G-buffer at
   // twice the resolution, four samples per pixel (curvature.comp, docs/method.md).

@@ -45,16 +45,18 @@ std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image) {
   return levels;
 }
 
+ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresholds& thresholds) {
+  ResidualMap map{residual.width, residual.height, equirectMipChain(residual)};
+  const std::vector<std::vector<int8_t>> detail = residualDetailLevels(map.levels, map.width, map.height, thresholds);
+  for (size_t j = 0; j < map.levels.size(); ++j)
+    for (size_t i = 0; i < detail[j].size(); ++i) map.levels[j][4 * i + 3] = static_cast<float>(detail[j][i]);
+  return map;
+}
+
 ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                           const gpu::Image& output, const ImageRGB& residual,
-                           const ResidualDetailThresholds& detail_thresholds)
+                           const gpu::Image& output, const ResidualMap& residual)
     : width_(output.width()), height_(output.height()) {
-  std::vector<std::vector<float>> levels = equirectMipChain(residual);
-  // The alpha channel, which no tap reads, carries the detail levels the pass spaces its taps by.
-  const std::vector<std::vector<int8_t>> detail =
-      residualDetailLevels(levels, residual.width, residual.height, detail_thresholds);
-  for (size_t j = 0; j < levels.size(); ++j)
-    for (size_t i = 0; i < detail[j].size(); ++i) levels[j][4 * i + 3] = static_cast<float>(detail[j][i]);
+  const std::vector<std::vector<float>>& levels = residual.levels;
   map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
                     VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                     static_cast<uint32_t>(levels.size()));

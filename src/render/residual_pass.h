@@ -21,13 +21,19 @@ ImageRGB residualImage(const ImageRGB& envmap, const sh::ShCoefficientsRGB& band
 // the 2x2 box average of the level above (edge texels repeated where a size is odd).
 std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image);
 
-// detail_thresholds (render/residual_detail.h): where the pass may space its taps by a coarse
-// mip level, and where it must space them closer than a texel.
+// What the residual pass samples, made once per envmap and degree (not per frame size): the mip
+// chain of E - E_L with the detail levels (render/residual_detail.h) in its alpha channel, which
+// no tap reads.
+struct ResidualMap {
+  int width = 0, height = 0;  // level 0
+  std::vector<std::vector<float>> levels;
+};
+ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresholds& thresholds);
+
 class ResidualPass {
  public:
   ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-               const gpu::Image& output, const ImageRGB& residual,
-               const ResidualDetailThresholds& detail_thresholds);
+               const gpu::Image& output, const ResidualMap& residual);
   void record(VkCommandBuffer cmd) const;
 
  private:

@@ -43,7 +43,6 @@ double ViewRenderer::ensure(const RendererKey& key) {
   settings.adaptive_paths = methods_.adaptive_paths;
   settings.isd_buckets = methods_.isd_buckets;
   settings.residual = methods_.residual;
-  settings.residual_detail = methods_.residual_detail;
   renderer_ = std::make_unique<render::Renderer>(context_, scene_, prepared_.shadingEnvmap(env.envmap), settings);
   key_ = key;
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
