@@ -1,5 +1,5 @@
 // The one-off work before the GPU for `isd render` and `isd view`: E_L, the --lmax auto choice,
-// the cube map, the ISD tables, the adaptive path table and the hybrid's residual cube, each
+// the cube map, the ISD tables, the adaptive path table and the hybrid's residual map, each
 // through its disk cache (render/derived_cache.h), with one log line per step saying what was
 // reused and what was built, and the total precomputation time. Shared so that the viewer
 // renders exactly what the headless tool renders.

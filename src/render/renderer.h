@@ -78,7 +78,7 @@ struct FrameTimings {
   double shade_ms = 0;
   double curvature_ms = 0;  // isd
   double isd_ms = 0;        // isd (or the cube-map pass for cubemap); includes residual_ms
-  double residual_ms = 0;   // isd with a residual cube: the residual lookup
+  double residual_ms = 0;   // isd with a residual map: the residual pass
   double fxaa_ms = 0;       // tonemap + FXAA
   double frame_ms = 0;      // all GPU work of the frame
   double readback_ms = 0;
