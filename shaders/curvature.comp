@@ -134,10 +134,10 @@ SampleKernel sampleKernel(bool fine, ivec2 pixel, vec4 position, vec3 normal) {
 Footprint fineFootprint(ivec2 pixel, float surface_id, inout SampleKernel k) {
   vec3 centres[4], dxs[4], dys[4];
   int count = 0;
+  bool keep = push.outputs.x != 0;  // the residual integrates each half-pixel box itself (residual.comp)
   for (int s = 0; s < 4; ++s) {
     ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
     vec4 position = imageLoad(fine_position, fine_pixel);
-    bool keep = push.outputs.x != 0;  // the residual integrates each half-pixel box itself (residual.comp)
     if (position.w != surface_id) {
       if (keep) imageStore(fine_centre, fine_pixel, vec4(0.0));  // off this pixel's surface: the residual skips it
       continue;

@@ -78,18 +78,20 @@ std::vector<int8_t> texelMinimum(const std::vector<int8_t>& per_texel, int width
 std::vector<std::vector<int8_t>> residualDetailLevels(const std::vector<std::vector<float>>& mip_chain, int width,
                                                       int height, const ResidualDetailThresholds& thresholds) {
   const size_t texels = static_cast<size_t>(width) * height;
-  std::vector<int8_t> detail(texels, 0);  // per level-0 texel: every level up to this one is within budget
+  // Per level-0 texel: the bright mark, or the deepest level such that it and every finer one are
+  // within the smooth budget there.
+  std::vector<int8_t> detail(texels, 0);
   const int deepest = std::min<int>(kMaxResidualDetailLevel, static_cast<int>(mip_chain.size()) - 1);
-  if (deepest >= 1 && (thresholds.smooth > 0.0f || thresholds.bright > 0.0f)) {
-    std::vector<bool> alive(texels, thresholds.smooth > 0.0f);
-    for (int k = 1; k <= deepest; ++k) {
-      if (k > 1 && thresholds.smooth <= 0.0f) break;
-      const std::vector<float> error = reconstructionError(mip_chain, width, height, k);
-      for (size_t i = 0; i < texels; ++i) {
-        if (k == 1 && thresholds.bright > 0.0f && error[i] > thresholds.bright) detail[i] = kBrightResidualDetail;
-        alive[i] = alive[i] && error[i] <= thresholds.smooth;
-        if (alive[i]) detail[i] = static_cast<int8_t>(k);
-      }
+  std::vector<bool> alive(texels, thresholds.smooth > 0.0f);
+  size_t alive_count = thresholds.smooth > 0.0f ? texels : 0;
+  // Level 1 is needed for the bright mark; deeper ones only while some texel is still smooth.
+  for (int k = 1; k <= deepest && (alive_count > 0 || (k == 1 && thresholds.bright > 0.0f)); ++k) {
+    const std::vector<float> error = reconstructionError(mip_chain, width, height, k);
+    alive_count = 0;
+    for (size_t i = 0; i < texels; ++i) {
+      if (k == 1 && thresholds.bright > 0.0f && error[i] > thresholds.bright) detail[i] = kBrightResidualDetail;
+      alive[i] = alive[i] && error[i] <= thresholds.smooth;
+      if (alive[i]) detail[i] = static_cast<int8_t>(k), ++alive_count;
     }
   }
   std::vector<std::vector<int8_t>> levels;
