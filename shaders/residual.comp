@@ -36,6 +36,8 @@ layout(set = 0, binding = kBindingResidualFineCentre, rgba32f) uniform readonly 
 layout(set = 0, binding = kBindingResidualFineDx, rgba32f) uniform readonly image2D fine_dx;
 layout(set = 0, binding = kBindingResidualFineDy, rgba32f) uniform readonly image2D fine_dy;
 layout(push_constant) uniform Push { ResidualPush push; };
+#define PIXEL_LISTS_BINDING kBindingResidualLists
+#include "pixel_lists.glsl"
 
 const int kMaxTapsPerAxis = 8;
 // Near bright detail (kResidualBrightDetail: a light inside a texel) taps a texel apart misjudge
@@ -118,10 +120,10 @@ vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy) {
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, imageSize(out_color)))) return;
+  ivec2 pixel;
+  if (!listedPixel(kMirrorList, push.footprint.zw, pixel)) return;
   vec3 r = imageLoad(kernel_axis, pixel).xyz;
-  if (r == vec3(0.0)) return;  // not a mirror pixel
+  if (r == vec3(0.0)) return;  // no footprint (the curvature pass found none)
   vec3 dx = imageLoad(reflection_dx, pixel).xyz, dy = imageLoad(reflection_dy, pixel).xyz;
   vec3 mean = push.footprint.x == 2 ? halfPixelMean(pixel, r, dx, dy) : parallelogramMean(r, dx, dy, 1);
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;

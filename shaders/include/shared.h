@@ -174,6 +174,7 @@ ISD_CONST(int, kBindingResidualOutput, 5);      // read-write: the ISD result, r
 ISD_CONST(int, kBindingResidualFineCentre, 6);  // 2x: the curvature pass's half-pixel kernels
 ISD_CONST(int, kBindingResidualFineDx, 7);
 ISD_CONST(int, kBindingResidualFineDy, 8);
+ISD_CONST(int, kBindingResidualLists, 9);      // PixelLists: the mirror pixels (list 0)
 
 // The residual map's alpha (render/residual_detail.h): a detail level k >= 0, or this for bright
 // detail (a light inside a texel), which the pass samples closer than a texel.
@@ -183,7 +184,9 @@ ISD_STRUCT(ResidualPush) {
   // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level;
   // z, w = level 0's width and height (texels)
   vec4 map;
-  ivec4 footprint;  // x = footprint scale: 1, the pixel's parallelogram; 2, its four half-pixel ones
+  // x = footprint scale: 1, the pixel's parallelogram; 2, its four half-pixel ones; y unused;
+  // z, w = the frame's width and height (the mirror list's pixel indices)
+  ivec4 footprint;
 };
 
 // Tonemap and FXAA passes (set 0).

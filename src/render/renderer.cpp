@@ -64,7 +64,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
   if (settings.isd && settings.residual)
-    residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *settings.residual);
+    residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.residual);
 }
 
 void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {

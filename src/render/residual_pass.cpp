@@ -54,8 +54,8 @@ ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresh
 }
 
 ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                           const gpu::Image& output, const ResidualMap& residual)
-    : width_(output.width()), height_(output.height()) {
+                           const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual)
+    : width_(output.width()), height_(output.height()), lists_(lists) {
   const std::vector<std::vector<float>>& levels = residual.levels;
   map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
                     VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -68,9 +68,9 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
                         static_cast<float>(residual.height));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, 0, 0);
+  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, static_cast<int>(width_), static_cast<int>(height_));
 
-  const std::array<VkDescriptorSetLayoutBinding, 9> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
       computeBinding(shared::kBindingResidualReflection, storage),
       computeBinding(shared::kBindingResidualDx, storage),
       computeBinding(shared::kBindingResidualDy, storage),
@@ -80,6 +80,7 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
       computeBinding(shared::kBindingResidualFineCentre, storage),
       computeBinding(shared::kBindingResidualFineDx, storage),
       computeBinding(shared::kBindingResidualFineDy, storage),
+      computeBinding(shared::kBindingResidualLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
   pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
   gpu::DescriptorSet& set = pass_.descriptors();
@@ -91,6 +92,8 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
   set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
   set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
+  set.writeBuffer(shared::kBindingResidualLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists.buffer().get(),
+                  lists.buffer().size());
   // At 1x the shader reads no half-pixel kernels; the frame's dr/dx image stands in for them.
   const gpu::Image& stand_in = curvature.reflectionDx();
   set.writeImage(shared::kBindingResidualFineCentre, storage, (curvature.fineCentre() ? *curvature.fineCentre() : stand_in).view(), general);
@@ -99,7 +102,12 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
 }
 
 void ResidualPass::record(VkCommandBuffer cmd) const {
-  pass_.record(cmd, std::as_bytes(std::span(&push_, 1)), width_, height_);
+  // Over the mirror list, not the frame: on lavapipe an early return does not make a pixel free.
+  // A frame-sized dispatch whose invocations all returned at once still took 40-50 ms on the
+  // Suzanne scene (4 ms over the list), and the pass took 20-38 % longer on the benchmark scenes
+  // (images bit-identical; docs/method.md "Full frequency").
+  pass_.recordIndirect(cmd, std::as_bytes(std::span(&push_, 1)), lists_.buffer().get(),
+                       PixelLists::recordOffset(shared::kMirrorList));
 }
 
 }  // namespace isd::render

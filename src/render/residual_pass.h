@@ -9,6 +9,7 @@
 #include "render/compute_pass.h"
 #include "render/curvature_pass.h"
 #include "render/gbuffer_pass.h"
+#include "render/pixel_lists.h"
 #include "render/residual_detail.h"
 #include "shared.h"
 
@@ -33,11 +34,12 @@ ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresh
 class ResidualPass {
  public:
   ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-               const gpu::Image& output, const ResidualMap& residual);
+               const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual);
   void record(VkCommandBuffer cmd) const;
 
  private:
   uint32_t width_, height_;
+  const PixelLists& lists_;
   shared::ResidualPush push_{};
   gpu::Image map_;
   gpu::DeviceHandle<VkSampler> sampler_;
