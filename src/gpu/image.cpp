@@ -161,11 +161,12 @@ std::vector<float> downloadRgba32f(Context& context, const Image& image, VkImage
 }
 
 DeviceHandle<VkSampler> createSampler(Context& context, VkFilter filter, VkSamplerAddressMode address_u,
-                                      VkSamplerAddressMode address_v, float max_anisotropy, float max_lod) {
+                                      VkSamplerAddressMode address_v, float max_anisotropy, float max_lod,
+                                      VkSamplerMipmapMode mipmap_mode) {
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = filter;
   info.minFilter = filter;
-  info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  info.mipmapMode = mipmap_mode;
   info.addressModeU = address_u;
   info.addressModeV = address_v;
   info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

@@ -60,9 +60,10 @@ void uploadMipChain(Context& context, const Image& image, const std::vector<std:
 // Reads back mip 0 of an RGBA32F image that is in `layout` (the image is returned to `layout`).
 std::vector<float> downloadRgba32f(Context& context, const Image& image, VkImageLayout layout);
 
-// A sampler owned by the device.
+// A sampler owned by the device (mip levels blended linearly unless `mipmap_mode` says otherwise).
 DeviceHandle<VkSampler> createSampler(Context& context, VkFilter filter, VkSamplerAddressMode address_u,
                                       VkSamplerAddressMode address_v, float max_anisotropy = 1.0f,
-                                      float max_lod = 0.0f);
+                                      float max_lod = 0.0f,
+                                      VkSamplerMipmapMode mipmap_mode = VK_SAMPLER_MIPMAP_MODE_LINEAR);
 
 }  // namespace isd::gpu

@@ -61,14 +61,20 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
                     VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                     static_cast<uint32_t>(levels.size()));
   gpu::uploadMipChain(context, map_, levels);
+  // Each tap reads the one mip level nearest its prefilter width, not a blend of two: half the
+  // texel reads. On the benchmark scenes the residual pass ran 19-43 % faster (teapot at 1x: no
+  // change), interior RMSE moved by -5 to +1.3 % and mean FLIP by at most 0.0001 (docs/method.md
+  // "Full frequency").
   sampler_ = gpu::createSampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT,
-                                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f, static_cast<float>(levels.size() - 1));
+                                VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 1.0f, static_cast<float>(levels.size() - 1),
+                                VK_SAMPLER_MIPMAP_MODE_NEAREST);
   push_.map = glm::vec4(static_cast<float>(M_PI) / static_cast<float>(residual.height),
                         static_cast<float>(levels.size() - 1), static_cast<float>(residual.width),
                         static_cast<float>(residual.height));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, static_cast<int>(width_), static_cast<int>(height_));
+  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, static_cast<int>(width_),
+                               static_cast<int>(height_));
 
   const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
       computeBinding(shared::kBindingResidualReflection, storage),
