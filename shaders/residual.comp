@@ -91,7 +91,8 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
   int ny = clamp(int(ceil(length_y / cell)), 1, max_taps);
   float spacing = max(length_x / float(nx), length_y / float(ny));
   // One level finer than the spacing: a bilinear tap blurs over about two texels, so this keeps
-  // the prefilter within the tap's own cell. Below 0 the sampler clamps to level 0.
+  // the prefilter within the tap's own cell. The sampler reads the level nearest to it rather
+  // than blending two (residual_pass.cpp says what that saves). Below 0 it clamps to level 0.
   float lod = clamp(log2(max(spacing / texel, 1e-8)) - 1.0, 0.0, push.map.y);
   vec3 sum = vec3(0.0);
   for (int j = 0; j < ny; ++j)
