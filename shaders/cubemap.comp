@@ -14,12 +14,15 @@ layout(set = 0, binding = kBindingCubeDy, rgba32f) uniform readonly image2D refl
 layout(set = 0, binding = kBindingCubeAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
 layout(set = 0, binding = kBindingCubeMap) uniform samplerCube environment;
 layout(set = 0, binding = kBindingCubeOutput, rgba32f) uniform writeonly image2D out_color;
+layout(push_constant) uniform Push { CubemapPush push; };
+#define PIXEL_LISTS_BINDING kBindingCubeLists
+#include "pixel_lists.glsl"
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(pixel, imageSize(out_color)))) return;
+  ivec2 pixel;
+  if (!listedPixel(kMirrorList, push.size.xy, pixel)) return;
   vec3 r = imageLoad(kernel_axis, pixel).xyz;
-  if (r == vec3(0.0)) return;  // not a mirror pixel
+  if (r == vec3(0.0)) return;  // no footprint (the curvature pass found none)
   vec3 dx = imageLoad(reflection_dx, pixel).xyz, dy = imageLoad(reflection_dy, pixel).xyz;
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
   imageStore(out_color, pixel, vec4(albedo * textureGrad(environment, r, dx, dy).rgb, 1.0));

@@ -163,6 +163,11 @@ ISD_CONST(int, kBindingCubeDy, 2);
 ISD_CONST(int, kBindingCubeAlbedo, 3);
 ISD_CONST(int, kBindingCubeMap, 4);
 ISD_CONST(int, kBindingCubeOutput, 5);
+ISD_CONST(int, kBindingCubeLists, 6);  // PixelLists: the mirror pixels (list 0)
+
+ISD_STRUCT(CubemapPush) {
+  ivec4 size;  // x, y = the frame's width and height (the mirror list's pixel indices)
+};
 
 // Residual pass (the full-frequency hybrid's high frequencies, set 0).
 ISD_CONST(int, kBindingResidualReflection, 0);  // kernel axis image (r; zero for non-mirror pixels)

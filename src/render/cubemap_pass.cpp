@@ -53,8 +53,9 @@ CubeFaces bakeCube(int size, const std::function<glm::vec3(glm::vec3)>& radiance
 }
 
 CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                         const gpu::Image& output, const CubeFaces& faces)
-    : width_(output.width()), height_(output.height()) {
+                         const gpu::Image& output, const PixelLists& lists, const CubeFaces& faces)
+    : width_(output.width()), height_(output.height()), lists_(lists) {
+  push_.size = glm::ivec4(static_cast<int>(width_), static_cast<int>(height_), 0, 0);
   const uint32_t size = static_cast<uint32_t>(faces.size);
   cube_ = gpu::Image(context, size, size, VK_FORMAT_R32G32B32A32_SFLOAT,
                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -72,15 +73,16 @@ CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, cons
                                 static_cast<float>(faces.levels.size() - 1));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  const std::array<VkDescriptorSetLayoutBinding, 6> bindings{{
+  const std::array<VkDescriptorSetLayoutBinding, 7> bindings{{
       computeBinding(shared::kBindingCubeReflection, storage),
       computeBinding(shared::kBindingCubeDx, storage),
       computeBinding(shared::kBindingCubeDy, storage),
       computeBinding(shared::kBindingCubeAlbedo, storage),
       computeBinding(shared::kBindingCubeMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER),
       computeBinding(shared::kBindingCubeOutput, storage),
+      computeBinding(shared::kBindingCubeLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  pass_ = ComputePass(context, kSpirv_cubemap_comp, bindings, 0);
+  pass_ = ComputePass(context, kSpirv_cubemap_comp, bindings, sizeof(shared::CubemapPush));
   gpu::DescriptorSet& set = pass_.descriptors();
   const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
   set.writeImage(shared::kBindingCubeReflection, storage, curvature.kernelAxis().view(), general);
@@ -90,8 +92,14 @@ CubemapPass::CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, cons
   set.writeImage(shared::kBindingCubeMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, cube_.view(),
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
   set.writeImage(shared::kBindingCubeOutput, storage, output.view(), general);
+  set.writeBuffer(shared::kBindingCubeLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists.buffer().get(), lists.buffer().size());
 }
 
-void CubemapPass::record(VkCommandBuffer cmd) const { pass_.record(cmd, {}, width_, height_); }
+void CubemapPass::record(VkCommandBuffer cmd) const {
+  // Over the mirror list, as the residual pass (residual_pass.cpp says why): 2-3.5 ms less on
+  // the Suzanne and teapot scenes, the same on the default scene, whose mirrors fill the frame.
+  pass_.recordIndirect(cmd, std::as_bytes(std::span(&push_, 1)), lists_.buffer().get(),
+                       PixelLists::recordOffset(shared::kMirrorList));
+}
 
 }  // namespace isd::render

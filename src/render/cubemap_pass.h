@@ -12,6 +12,8 @@
 #include "render/compute_pass.h"
 #include "render/curvature_pass.h"
 #include "render/gbuffer_pass.h"
+#include "render/pixel_lists.h"
+#include "shared.h"
 
 namespace isd::render {
 
@@ -32,13 +34,15 @@ CubeFaces bakeCube(int size, const std::function<glm::vec3(glm::vec3)>& radiance
 class CubemapPass {
  public:
   CubemapPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-              const gpu::Image& output, const CubeFaces& faces);
+              const gpu::Image& output, const PixelLists& lists, const CubeFaces& faces);
 
   void record(VkCommandBuffer cmd) const;
   float anisotropy() const { return anisotropy_; }
 
  private:
   uint32_t width_, height_;
+  const PixelLists& lists_;
+  shared::CubemapPush push_{};
   float anisotropy_ = 1.0f;
   gpu::Image cube_;
   gpu::DeviceHandle<VkSampler> sampler_;

@@ -61,7 +61,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   if (settings.isd || settings.cubemap)
     curvature_ = std::make_unique<CurvaturePass>(context, *gbuffer_, fine_gbuffer_.get(), uniforms_, width, height,
                                                  *lists_, paths, settings.isd && settings.residual);
-  if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *settings.cubemap);
+  if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
   if (settings.isd && settings.residual)
     residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.residual);
