@@ -177,6 +177,35 @@ TEST(Hybrid, ConstantEnvmapIsReturnedUnchanged) {
   EXPECT_LT(worst, 2e-3);  // float ISD sums and the albedo's 16-bit G-buffer storage
 }
 
+// The truth, E filtered by a non-negative footprint, is never negative, but the hybrid's two
+// parts are filtered by different kernels (a Gaussian for E_L, the box for the residual): around a
+// small bright light, where E_L rings below zero and the residual makes up for it, a wide
+// footprint can leave their sum negative (PicaPica + studio_small_03: 1,189 pixels, down to -5,
+// before the clamp). The hybrid clamps its sum at zero, which can only bring it closer to the
+// truth. Here a dark envmap with one small light, on a mirror sphere whose rim has wide footprints:
+// SH-only ISD must go negative (the ringing is there), the hybrid never.
+TEST(Hybrid, SmallBrightLightNeverGivesNegativeRadiance) {
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 48, 96, glm::vec3(1.0f));
+  ImageRGB envmap(512, 256);
+  for (int y = 0; y < envmap.height; ++y)
+    for (int x = 0; x < envmap.width; ++x) {
+      const bool light = std::abs(x - 300) <= 2 && std::abs(y - 100) <= 2;
+      for (int c = 0; c < 3; ++c) envmap.texels[envmap.index(x, y) + c] = light ? 2000.0f : 0.05f;
+    }
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.2f, 3.5f);
+  camera.target = glm::vec3(0.0f);
+  const Hybrid h = renderHybrid(sphere, envmap, camera, 64, 48, "on");
+  float hybrid_min = 0, sh_min = 0;
+  for (size_t i = 0; i < h.image.texels.size(); ++i) {
+    hybrid_min = std::min(hybrid_min, h.image.texels[i]);
+    sh_min = std::min(sh_min, h.sh_only.texels[i]);
+  }
+  std::printf("small bright light: lowest SH-only ISD value %.3f, lowest hybrid value %.3g\n", sh_min, hybrid_min);
+  ASSERT_LT(sh_min, -0.25f);
+  EXPECT_GE(hybrid_min, 0.0f);
+}
+
 // A band-l envmap (plus a constant), seen in a mirror sphere whose footprints range from tiny at
 // the centre to wide near the rim. Per footprint bin, the effective attenuation of the band is
 // a = sum (I - dc) Y / sum Y^2 with Y the unfiltered band at r. For l = 6 <= L, the Hann window
