@@ -128,9 +128,5 @@ void main() {
   vec3 dx = imageLoad(reflection_dx, pixel).xyz, dy = imageLoad(reflection_dy, pixel).xyz;
   vec3 mean = push.footprint.x == 2 ? halfPixelMean(pixel, r, dx, dy) : parallelogramMean(r, dx, dy, 1);
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
-  // E filtered by a non-negative footprint is never negative, but E_L (a Gaussian) and the
-  // residual (a box) are filtered by different kernels, so where E_L rings below zero around a
-  // bright light their sum can be (tests/image/hybrid_test.cpp): clamped, it can only come closer.
-  vec3 total = imageLoad(out_color, pixel).rgb + albedo * mean;
-  imageStore(out_color, pixel, vec4(max(total, vec3(0.0)), 1.0));
+  imageStore(out_color, pixel, vec4(imageLoad(out_color, pixel).rgb + albedo * mean, 1.0));
 }

@@ -254,7 +254,14 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
     });
     local.frame_ms += local.fxaa_ms;
   }
-  ImageRGB image = readBack(local, request.fxaa_preset != 0);
+  // The hybrid's truth, E filtered by a non-negative footprint, is never negative, but its two
+  // parts are filtered by different kernels (a Gaussian for E_L, the box for the residual), so
+  // beside a bright light, where E_L rings below zero, their sum can be (PicaPica +
+  // studio_small_03: 1,189 pixels, down to -5). Clamped, a value can only come closer to the truth.
+  // This is done here rather than in shaders/residual.comp, where the same max() made llvmpipe's
+  // residual pass 30-50 % slower on the default scene (interleaved runs, docs/method.md).
+  const bool hybrid = request.method == Method::kIsd && residual_ && request.fxaa_preset == 0;
+  ImageRGB image = readBack(local, request.fxaa_preset != 0, hybrid);
   if (timings) *timings = local;
   context_.checkValidation("rendering");
   return image;
@@ -300,7 +307,7 @@ KernelImages Renderer::readKernelImages() {
   return images;
 }
 
-ImageRGB Renderer::readBack(FrameTimings& timings, bool display_encoded) {
+ImageRGB Renderer::readBack(FrameTimings& timings, bool display_encoded, bool clamp_negative) {
   auto start = std::chrono::steady_clock::now();
   std::vector<float> rgba =
       gpu::downloadRgba32f(context_, display_encoded ? fxaa_->output() : output_, VK_IMAGE_LAYOUT_GENERAL);
@@ -308,7 +315,9 @@ ImageRGB Renderer::readBack(FrameTimings& timings, bool display_encoded) {
   for (size_t i = 0, n = static_cast<size_t>(settings_.width) * settings_.height; i < n; ++i)
     for (int c = 0; c < 3; ++c)
       image.texels[3 * i + c] =
-          display_encoded ? inverseTonemapChannel(rgba[4 * i + c], settings_.exposure) : rgba[4 * i + c];
+          display_encoded  ? inverseTonemapChannel(rgba[4 * i + c], settings_.exposure)
+          : clamp_negative ? std::max(rgba[4 * i + c], 0.0f)
+                           : rgba[4 * i + c];
   timings.readback_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return image;

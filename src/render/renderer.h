@@ -133,7 +133,8 @@ class Renderer {
   void recordGbuffer(VkCommandBuffer cmd, const GbufferPass& pass, const shared::GbufferPush& push,
                      uint32_t sample) const;
   // FXAA's output is display-encoded; it is mapped back to linear so every method's image is linear.
-  ImageRGB readBack(FrameTimings& timings, bool display_encoded);
+  // clamp_negative: the full-frequency hybrid's sum, clamped at zero (render() says why).
+  ImageRGB readBack(FrameTimings& timings, bool display_encoded, bool clamp_negative);
 
   gpu::Context& context_;
   RenderSettings settings_;
