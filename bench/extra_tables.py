@@ -6,9 +6,12 @@
 - every pair: each shared scene with each shared envmap at a small size, the few methods the
   targets name (none, SSAA 4x4, adaptive and plain ISD at L = 15), so no pair is left unmeasured;
   and the same pairs with `--env-mode full` (none, SSAA 4x4, the hybrid with the 1x and the 2x
-  footprint, against SSAA 16x16 of the full envmap).
+  footprint, against SSAA 16x16 of the full envmap);
+- the hybrid's time against SH-only ISD's, from interleaved rounds (issue 7's 1.5x target).
 """
+import datetime
 import os
+import statistics
 
 DEGREE_METHODS = [("none", ["--method", "none"], 3), ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 1),
                   ("isd", ["--method", "isd"], 3), ("isd-plain", ["--method", "isd", "--adaptive", "off"], 3)]
@@ -116,3 +119,42 @@ def pair_lines(pairs, width, height):
         return [", ".join(names) or "neither"]
     return lines + _pair_table(pairs, "full_rows", ("none", "ssaa4", "isd", "isd-2x"),
                                lambda r: f"{r['rmse_mask']:.3f} / {r['rmse']:.3f} ({r['ms']:.0f})", below)
+
+
+RATIO_METHODS = [("sh", ["--method", "isd", "--env-mode", "sh"]), ("hybrid", ["--method", "isd", "--env-mode", "full"]),
+                 ("hybrid-2x", ["--method", "isd", "--env-mode", "full", "--footprint", "2x"])]
+
+
+def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5):
+    """SH-only ISD, the hybrid and the 2x hybrid, one after the other, `rounds` times per scene.
+
+    The machine's speed drifts by up to 2x within minutes, so a ratio of two rows rendered minutes
+    apart (the scene tables) is noisy; a ratio of medians over interleaved rounds much less so.
+    """
+    rows = []
+    for index, (name, scene_args, _) in enumerate(scenes):
+        ms = {label: [] for label, _ in RATIO_METHODS}
+        for r in range(rounds):
+            print(f"hybrid against SH-only: {name}, round {r + 1}/{rounds}", flush=True)
+            for label, args in RATIO_METHODS:
+                ms[label].append(render(f"ratio{index}_{label}", scene_args, args, frames, width, height)[2])
+        rows.append(dict(scene=name, ms=ms))
+    return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, frames=frames, rows=rows)
+
+
+def hybrid_ratio_lines(ratio):
+    lines = ["## The hybrid's time against SH-only ISD (interleaved rounds)", "",
+             f"Measured {ratio['date']} at {ratio['width']}x{ratio['height']}: per scene, {ratio['rounds']} rounds of "
+             "SH-only ISD (`--method isd --env-mode sh`), the hybrid (`--env-mode full`) and the 2x hybrid "
+             f"(`--footprint 2x`), one after the other, {ratio['frames']} frames each; the columns are medians over "
+             "the rounds of each render's median frame, and the range is that of the rounds' own ratios. Issue 7 "
+             "asks for the hybrid within 1.5x of SH-only ISD.", "",
+             "| scene | SH-only ISD ms | hybrid ms | hybrid / SH-only | rounds' range | hybrid 2x ms | 2x / SH-only |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for row in ratio["rows"]:
+        ms = row["ms"]
+        sh, hybrid, two = (statistics.median(ms[k]) for k in ("sh", "hybrid", "hybrid-2x"))
+        rounds = [h / s for h, s in zip(ms["hybrid"], ms["sh"])]
+        lines.append(f"| {row['scene']} | {sh:.1f} | {hybrid:.1f} | {hybrid / sh:.2f} | "
+                     f"{min(rounds):.2f}-{max(rounds):.2f} | {two:.1f} | {two / sh:.2f} |")
+    return lines + [""]
