@@ -18,6 +18,10 @@ beyond one Gaussian (session 4), integrated the same way:
   centre), summed instead of moment-matched into one Gaussian as `--footprint 2x` does;
 - *4 kernels of a biquadratic*: a biquadratic least-squares fit to the 16 sub-pixel directions,
   split into four quarter-pixel Gaussians (the footprint as well as 16 samples can tell it).
+Two more columns (session 8) split ISD's own kernel, read back from its AOVs, into its two parts:
+the Gaussian with the true centre and ISD's covariance, and the one with ISD's centre and the true
+covariance, which says which of the two estimates carries ISD's error. A last line gives the
+share of the true-moment Gaussian's squared error held by footprints above 0.1 rad (sigma_major).
 
 Run: build/bench-venv/bin/python bench/footprint_bound.py [--out-dir out/footprint_bound]
 (about two minutes per scene here; needs the OpenEXR module of build/bench-venv).
@@ -191,11 +195,36 @@ def bound(out, name, scene_args, env_path, index):
     fine_tangent = np.stack([(fine_block * t0[:, None, None]).sum(-1), (fine_block * b0[:, None, None]).sum(-1)], -1)
     box, mixture, quadratic = beyond_one_gaussian(lookup, r0, t0, b0, tangent, fine_tangent)
     images["box"], images["mixture"], images["quadratic"] = tint * box, tint * mixture, tint * quadratic
+    isd_mean, isd_covariance = isd_kernel(tag + "aov/", ys, xs, r0, t0, b0)
+    images["true_centre"] = tint * gaussian_integral(lookup, r0, t0, b0, isd_covariance, mean)
+    images["true_covariance"] = tint * gaussian_integral(lookup, r0, t0, b0, covariance, isd_mean)
     rmse = {label: float(np.sqrt(((images[label] - images["ref"]) ** 2).mean())) for label in images if label != "ref"}
     print(f"| {name} | {len(ys)} | {rmse['none']:.5f} | {rmse['isd']:.5f} | {rmse['gaussian']:.5f} | "
           f"{rmse['box']:.5f} | {rmse['mixture']:.5f} | {rmse['quadratic']:.5f} | "
-          f"{rmse['ssaa2']:.5f} | {rmse['ssaa4']:.5f} |", flush=True)
+          f"{rmse['true_centre']:.5f} | {rmse['true_covariance']:.5f} | {rmse['ssaa2']:.5f} | {rmse['ssaa4']:.5f} |",
+          flush=True)
+    squared = ((images["gaussian"] - images["ref"]) ** 2).sum(-1)
+    wide = np.sqrt(np.linalg.eigvalsh(covariance)[:, 1]) > 0.1
+    print(f"{name}: footprints above 0.1 rad: {wide.sum()} pixels, {squared[wide].sum() / squared.sum():.0%} of the "
+          f"true-moment Gaussian's squared error", file=sys.stderr, flush=True)
     return rmse
+
+
+def isd_kernel(aov, ys, xs, r0, t0, b0):
+    """ISD's own kernel from its AOVs, on the tangent plane (t0, b0) of r0: the centre as an
+    azimuthal-equidistant offset, and the covariance sigma_major^2 t t^T + sigma_minor^2 b b^T."""
+    centre = read_exr(aov + "kernel_centre.exr")[ys, xs]
+    centre /= np.linalg.norm(centre, axis=-1, keepdims=True)
+    angle = np.arccos(np.clip((centre * r0).sum(-1), -1.0, 1.0))[:, None]
+    away = centre - (centre * r0).sum(-1, keepdims=True) * r0
+    away /= np.maximum(np.linalg.norm(away, axis=-1, keepdims=True), 1e-12)
+    mean = angle * np.stack([(away * t0).sum(-1), (away * b0).sum(-1)], -1)
+    major = read_exr(aov + "major_axis.exr")[ys, xs]
+    axis = np.stack([(major * t0).sum(-1), (major * b0).sum(-1)], -1)
+    axis /= np.maximum(np.linalg.norm(axis, axis=-1, keepdims=True), 1e-12)
+    minor_axis = np.stack([-axis[:, 1], axis[:, 0]], -1)
+    sigmas = read_exr(aov + "sigmas.exr")[ys, xs]
+    return mean, sigmas[:, 0, None, None] ** 2 * outer(axis) + sigmas[:, 1, None, None] ** 2 * outer(minor_axis)
 
 
 def main():
@@ -204,8 +233,9 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.out_dir, exist_ok=True)
     print("| scene | interior px | none | ISD (plain) | Gaussian of the true moments | box of the fitted J | "
-          "4 Gaussians, 2x data | 4 kernels of a biquadratic | SSAA 2x2 | SSAA 4x4 |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "4 Gaussians, 2x data | 4 kernels of a biquadratic | true centre, ISD's covariance | "
+          "ISD's centre, true covariance | SSAA 2x2 | SSAA 4x4 |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for i, (name, scene_args, env) in enumerate(scenes()):
         bound(args.out_dir, name, scene_args, env, i)
     return 0
