@@ -7,7 +7,8 @@
 // Difference choice per axis: central when both neighbours are on the same surface (same id, no
 // crease) and their depth jumps agree within a factor of 2 (second-order accurate on smooth
 // surfaces); else the one-sided difference with the smaller depth jump; if neither neighbour
-// qualifies, that axis contributes nothing (the kernel degenerates towards the delta).
+// qualifies, that axis contributes nothing (the kernel degenerates towards the delta). A step to
+// a neighbour across a hard edge (one step of r kHardEdgeStepRatio times its flanks) is not used.
 //
 // Kernel centre: the mean reflected direction over the pixel box, not the centre's. With the
 // second differences r_xx, r_yy of the neighbours' reflected directions (central case only), the
@@ -75,10 +76,32 @@ AxisDifference axisDifference(bool fine, ivec2 pixel, ivec2 step, vec4 position,
   bool minus_ok = sameSurface(fine, pixel - step, position.w, normal, p_minus, n_minus);
   float jump_plus = plus_ok ? abs(length(p_plus.xyz - u.eye.xyz) - depth) : 0.0;
   float jump_minus = minus_ok ? abs(length(p_minus.xyz - u.eye.xyz) - depth) : 0.0;
+  bool central = plus_ok && minus_ok && max(jump_plus, jump_minus) <= 2.0 * min(jump_plus, jump_minus) + 1e-7 * depth;
+  // A hard edge (split normals, a jump of the normal under the crease test's 60 degrees) between
+  // this pixel and one neighbour shows as one step of r much larger than the steps on both sides
+  // of it, where a tight smooth bend spreads over several steps. Such a step is not this pixel's
+  // footprint: the difference then takes the other side (docs/method.md "Hard edges").
+  if (plus_ok && minus_ok) {
+    vec3 r_plus = reflectedAt(p_plus.xyz, n_plus), r_minus = reflectedAt(p_minus.xyz, n_minus);
+    float step_plus = length(r_plus - reflected), step_minus = length(reflected - r_minus);
+    vec4 p_far;
+    vec3 n_far;
+    float far_plus = sameSurface(fine, pixel + 2 * step, position.w, n_plus, p_far, n_far)
+                         ? length(reflectedAt(p_far.xyz, n_far) - r_plus) : 0.0;
+    float far_minus = sameSurface(fine, pixel - 2 * step, position.w, n_minus, p_far, n_far)
+                          ? length(r_minus - reflectedAt(p_far.xyz, n_far)) : 0.0;
+    bool edge_plus = step_plus > kHardEdgeMinStep && step_plus > kHardEdgeStepRatio * max(step_minus, far_plus);
+    bool edge_minus = step_minus > kHardEdgeMinStep && step_minus > kHardEdgeStepRatio * max(step_plus, far_minus);
+    if (edge_plus || edge_minus) {
+      central = false;
+      plus_ok = !edge_plus;
+      minus_ok = !edge_minus;
+    }
+  }
   AxisDifference d;
   d.usable = plus_ok || minus_ok;
   d.reflected_second = vec3(0.0);
-  if (plus_ok && minus_ok && max(jump_plus, jump_minus) <= 2.0 * min(jump_plus, jump_minus) + 1e-7 * depth) {
+  if (central) {
     d.dp = 0.5 * (p_plus.xyz - p_minus.xyz);
     d.dn = 0.5 * (n_plus - n_minus);
     d.reflected_second = reflectedAt(p_plus.xyz, n_plus) + reflectedAt(p_minus.xyz, n_minus) - 2.0 * reflected;

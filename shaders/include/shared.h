@@ -74,6 +74,13 @@ ISD_CONST(int, kBindingCurvatureFineCentre, 14);
 ISD_CONST(int, kBindingCurvatureFineDx, 15);
 ISD_CONST(int, kBindingCurvatureFineDy, 16);
 
+// Hard edges below the crease angle (curvature.comp): a step of the reflected direction to one
+// neighbour (chord length, ~radians) larger than kHardEdgeMinStep and kHardEdgeStepRatio times
+// both the step on the pixel's other side and the step beyond that neighbour is a jump of the
+// normal field, not a bend, and that neighbour is left out of the difference.
+ISD_CONST(float, kHardEdgeStepRatio, 8.0);
+ISD_CONST(float, kHardEdgeMinStep, 0.25);
+
 // Variance of the pixel filter in px^2: the unit box of plain supersampling has variance 1/12, so
 // the footprint covariance is Sigma = kPixelFilterVariance J J^T (background §4.3).
 ISD_CONST(float, kPixelFilterVariance, 1.0 / 12.0);

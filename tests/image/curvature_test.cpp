@@ -241,5 +241,54 @@ TEST(Curvature, TwoTimesFootprintIsCloserToTheBoxMoments) {
   EXPECT_LT(width_error[1], 0.5 * width_error[0]);
 }
 
+
+// A V-shaped mirror fold with split normals: two flat faces of one surface, each tilted 15 degrees,
+// meeting in a ridge at x = 0 that falls between columns 99 and 100. The normals jump by 30
+// degrees, under the crease test's 60, so the neighbour across the ridge passes the same-surface
+// test; its step of r (about 1 rad) is not the pixel's footprint, which on either flat face is the
+// view's spread alone. The hard-edge rule (curvature.comp) must take the difference on the pixel's
+// own face: sigma_major beside the ridge within 3x of the faces' median. Without the rule, the
+// ridge pixels' sigma_major is about 280x the faces' (one-sided across the ridge).
+TEST(Curvature, HardEdgeBelowTheCreaseAngleIsNotDifferencedAcross) {
+  const float slope = std::tan(15.0f * 3.14159265f / 180.0f);
+  const glm::vec3 left[4] = {{-2, -2, -2 * slope}, {0, -2, 0}, {0, 2, 0}, {-2, 2, -2 * slope}};
+  const glm::vec3 right[4] = {{0, -2, 0}, {2, -2, -2 * slope}, {2, 2, -2 * slope}, {0, 2, 0}};
+  scene::Scene fold = makeQuadScene(left, glm::vec3(-slope, 0, 1), glm::vec3(1.0f));
+  const scene::Scene right_face = makeQuadScene(right, glm::vec3(slope, 0, 1), glm::vec3(1.0f));
+  const uint32_t offset = uint32_t(fold.vertices.size());
+  fold.vertices.insert(fold.vertices.end(), right_face.vertices.begin(), right_face.vertices.end());
+  for (uint32_t index : right_face.indices) fold.indices.push_back(offset + index);
+  fold.bbox_min = glm::min(fold.bbox_min, right_face.bbox_min);
+  fold.bbox_max = glm::max(fold.bbox_max, right_face.bbox_max);
+
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
+  camera.target = glm::vec3(0.0f);
+  camera.yfov_degrees = 35.0f;
+  render::RenderSettings settings;
+  settings.width = kSize;
+  settings.height = kSize;
+  settings.isd = kernelOnlySetup();
+  render::Renderer renderer(sharedContext(), fold, makeTestEnvmap(64), settings);
+  render::FrameRequest request;
+  request.method = render::Method::kIsd;
+  renderer.render(render::makeCameraFrame(camera, kSize, kSize, 0.01f), request);
+  const render::KernelImages kernel = renderer.readKernelImages();
+
+  std::vector<double> face_sigmas;
+  double worst_ridge = 0.0;
+  for (int y = 60; y <= 140; ++y) {
+    for (int x = 60; x <= 140; ++x)
+      if (x <= 90 || x >= 110) face_sigmas.push_back(kernel.sigmas.at(x, y)[0]);
+    worst_ridge = std::max({worst_ridge, double(kernel.sigmas.at(99, y)[0]), double(kernel.sigmas.at(100, y)[0])});
+  }
+  std::nth_element(face_sigmas.begin(), face_sigmas.begin() + face_sigmas.size() / 2, face_sigmas.end());
+  const double face_median = face_sigmas[face_sigmas.size() / 2];
+  std::printf("V fold: faces' median sigma_major %.2e rad, worst beside the ridge %.2e rad\n", face_median,
+              worst_ridge);
+  ASSERT_GT(face_median, 1e-4) << "the faces should have the view's spread as their footprint";
+  EXPECT_LT(worst_ridge, 3.0 * face_median) << "a pixel beside the ridge was differenced across it";
+}
+
 }  // namespace
 }  // namespace isd::test
