@@ -248,7 +248,7 @@ TEST(Curvature, TwoTimesFootprintIsCloserToTheBoxMoments) {
 // test; its step of r (about 1 rad) is not the pixel's footprint, which on either flat face is the
 // view's spread alone. The hard-edge rule (curvature.comp) must take the difference on the pixel's
 // own face: sigma_major beside the ridge within 3x of the faces' median. Without the rule, the
-// ridge pixels' sigma_major is about 280x the faces' (one-sided across the ridge).
+// ridge pixels' sigma_major is about 280x the faces' at 1x and 200x at 2x (one-sided across it).
 TEST(Curvature, HardEdgeBelowTheCreaseAngleIsNotDifferencedAcross) {
   const float slope = std::tan(15.0f * 3.14159265f / 180.0f);
   const glm::vec3 left[4] = {{-2, -2, -2 * slope}, {0, -2, 0}, {0, 2, 0}, {-2, 2, -2 * slope}};
@@ -265,29 +265,33 @@ TEST(Curvature, HardEdgeBelowTheCreaseAngleIsNotDifferencedAcross) {
   camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
   camera.target = glm::vec3(0.0f);
   camera.yfov_degrees = 35.0f;
-  render::RenderSettings settings;
-  settings.width = kSize;
-  settings.height = kSize;
-  settings.isd = kernelOnlySetup();
-  render::Renderer renderer(sharedContext(), fold, makeTestEnvmap(64), settings);
-  render::FrameRequest request;
-  request.method = render::Method::kIsd;
-  renderer.render(render::makeCameraFrame(camera, kSize, kSize, 0.01f), request);
-  const render::KernelImages kernel = renderer.readKernelImages();
+  for (int footprint_scale : {1, 2}) {  // the rule applies on the 2x grid's fine pixels too
+    SCOPED_TRACE(testing::Message() << "--footprint " << footprint_scale << "x");
+    render::RenderSettings settings;
+    settings.width = kSize;
+    settings.height = kSize;
+    settings.isd = kernelOnlySetup();
+    settings.footprint_scale = footprint_scale;
+    render::Renderer renderer(sharedContext(), fold, makeTestEnvmap(64), settings);
+    render::FrameRequest request;
+    request.method = render::Method::kIsd;
+    renderer.render(render::makeCameraFrame(camera, kSize, kSize, 0.01f), request);
+    const render::KernelImages kernel = renderer.readKernelImages();
 
-  std::vector<double> face_sigmas;
-  double worst_ridge = 0.0;
-  for (int y = 60; y <= 140; ++y) {
-    for (int x = 60; x <= 140; ++x)
-      if (x <= 90 || x >= 110) face_sigmas.push_back(kernel.sigmas.at(x, y)[0]);
-    worst_ridge = std::max({worst_ridge, double(kernel.sigmas.at(99, y)[0]), double(kernel.sigmas.at(100, y)[0])});
+    std::vector<double> face_sigmas;
+    double worst_ridge = 0.0;
+    for (int y = 60; y <= 140; ++y) {
+      for (int x = 60; x <= 140; ++x)
+        if (x <= 90 || x >= 110) face_sigmas.push_back(kernel.sigmas.at(x, y)[0]);
+      worst_ridge = std::max({worst_ridge, double(kernel.sigmas.at(99, y)[0]), double(kernel.sigmas.at(100, y)[0])});
+    }
+    std::nth_element(face_sigmas.begin(), face_sigmas.begin() + face_sigmas.size() / 2, face_sigmas.end());
+    const double face_median = face_sigmas[face_sigmas.size() / 2];
+    std::printf("V fold, %dx footprint: faces' median sigma_major %.2e rad, worst beside the ridge %.2e rad\n",
+                footprint_scale, face_median, worst_ridge);
+    ASSERT_GT(face_median, 1e-4) << "the faces should have the view's spread as their footprint";
+    EXPECT_LT(worst_ridge, 3.0 * face_median) << "a pixel beside the ridge was differenced across it";
   }
-  std::nth_element(face_sigmas.begin(), face_sigmas.begin() + face_sigmas.size() / 2, face_sigmas.end());
-  const double face_median = face_sigmas[face_sigmas.size() / 2];
-  std::printf("V fold: faces' median sigma_major %.2e rad, worst beside the ridge %.2e rad\n", face_median,
-              worst_ridge);
-  ASSERT_GT(face_median, 1e-4) << "the faces should have the view's spread as their footprint";
-  EXPECT_LT(worst_ridge, 3.0 * face_median) << "a pixel beside the ridge was differenced across it";
 }
 
 }  // namespace
