@@ -64,15 +64,15 @@ render::IsdSetup kernelOnlySetup() {
   return setup;
 }
 
-struct RenderedSphere {
+struct RenderedKernels {
   render::CameraFrame frame;
   render::KernelImages kernel;
 };
 
-RenderedSphere renderMirrorSphere(int footprint_scale = 1) {
-  scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 192, 384, glm::vec3(1.0f));
+// The per-pixel kernel images of one ISD frame of `scene` seen from `eye` (looking at the origin).
+RenderedKernels renderKernels(const scene::Scene& scene, glm::vec3 eye, int footprint_scale) {
   scene::Camera camera;
-  camera.eye = glm::vec3(0.3f, 0.5f, 4.0f);
+  camera.eye = eye;
   camera.target = glm::vec3(0.0f);
   camera.yfov_degrees = 35.0f;
   render::RenderSettings settings;
@@ -80,12 +80,17 @@ RenderedSphere renderMirrorSphere(int footprint_scale = 1) {
   settings.height = kSize;
   settings.isd = kernelOnlySetup();
   settings.footprint_scale = footprint_scale;
-  render::Renderer renderer(sharedContext(), sphere, makeTestEnvmap(64), settings);
+  render::Renderer renderer(sharedContext(), scene, makeTestEnvmap(64), settings);
   render::CameraFrame frame = render::makeCameraFrame(camera, kSize, kSize, 0.01f);
   render::FrameRequest request;
   request.method = render::Method::kIsd;
   renderer.render(frame, request);
   return {frame, renderer.readKernelImages()};
+}
+
+RenderedKernels renderMirrorSphere(int footprint_scale = 1) {
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 192, 384, glm::vec3(1.0f));
+  return renderKernels(sphere, glm::vec3(0.3f, 0.5f, 4.0f), footprint_scale);
 }
 
 bool neighbourhoodOnSphere(const render::CameraFrame& frame, int x, int y, int radius) {
@@ -96,7 +101,7 @@ bool neighbourhoodOnSphere(const render::CameraFrame& frame, int x, int y, int r
 }
 
 TEST(Curvature, MirrorSphereMatchesClosedForm) {
-  const RenderedSphere rendered = renderMirrorSphere();
+  const RenderedKernels rendered = renderMirrorSphere();
   const render::CameraFrame& frame = rendered.frame;
   const render::KernelImages& kernel = rendered.kernel;
 
@@ -172,7 +177,7 @@ bool boxMoments(const render::CameraFrame& frame, int x, int y, glm::dvec3& mean
 // 5.3e-4 rad on average); the same second-order formula on the true sphere's rays removes nine
 // tenths (1.7e-4), so the rest is the tessellated sphere's G-buffer, not the formula.
 TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
-  const RenderedSphere rendered = renderMirrorSphere();
+  const RenderedKernels rendered = renderMirrorSphere();
   double ideal_sum = 0.0, centre_offset_sum = 0.0, kernel_offset_sum = 0.0, worst_kernel_offset = 0.0;
   size_t bent = 0;
   for (int y = 1; y < kSize - 1; ++y)
@@ -213,7 +218,7 @@ TEST(Curvature, KernelCentreIsTheBoxMeanOfTheReflectedDirection) {
 // the centre and the width sqrt(sigma_major^2 + sigma_minor^2) = sqrt(trace Sigma). Measured over
 // the 472 bent pixels: centre error 5.3e-4 -> 3.8e-4 rad, relative width error 0.041 -> 0.004.
 TEST(Curvature, TwoTimesFootprintIsCloserToTheBoxMoments) {
-  const RenderedSphere one = renderMirrorSphere(1), two = renderMirrorSphere(2);
+  const RenderedKernels one = renderMirrorSphere(1), two = renderMirrorSphere(2);
   double centre_error[2] = {0, 0}, width_error[2] = {0, 0};
   size_t bent = 0;
   for (int y = 1; y < kSize - 1; ++y)
@@ -225,7 +230,7 @@ TEST(Curvature, TwoTimesFootprintIsCloserToTheBoxMoments) {
       const glm::dvec3 centre = traceSphere(one.frame, x + 0.5, y + 0.5).r;
       if (std::acos(std::min(1.0, glm::dot(centre, mean))) < 1e-3) continue;
       ++bent;
-      const RenderedSphere* rendered[2] = {&one, &two};
+      const RenderedKernels* rendered[2] = {&one, &two};
       for (int s = 0; s < 2; ++s) {
         const float* k = rendered[s]->kernel.kernel_centre.at(x, y);
         const float* sigmas = rendered[s]->kernel.sigmas.at(x, y);
@@ -261,22 +266,9 @@ TEST(Curvature, HardEdgeBelowTheCreaseAngleIsNotDifferencedAcross) {
   fold.bbox_min = glm::min(fold.bbox_min, right_face.bbox_min);
   fold.bbox_max = glm::max(fold.bbox_max, right_face.bbox_max);
 
-  scene::Camera camera;
-  camera.eye = glm::vec3(0.0f, 0.0f, 4.0f);
-  camera.target = glm::vec3(0.0f);
-  camera.yfov_degrees = 35.0f;
   for (int footprint_scale : {1, 2}) {  // the rule applies on the 2x grid's fine pixels too
     SCOPED_TRACE(testing::Message() << "--footprint " << footprint_scale << "x");
-    render::RenderSettings settings;
-    settings.width = kSize;
-    settings.height = kSize;
-    settings.isd = kernelOnlySetup();
-    settings.footprint_scale = footprint_scale;
-    render::Renderer renderer(sharedContext(), fold, makeTestEnvmap(64), settings);
-    render::FrameRequest request;
-    request.method = render::Method::kIsd;
-    renderer.render(render::makeCameraFrame(camera, kSize, kSize, 0.01f), request);
-    const render::KernelImages kernel = renderer.readKernelImages();
+    const render::KernelImages kernel = renderKernels(fold, glm::vec3(0.0f, 0.0f, 4.0f), footprint_scale).kernel;
 
     std::vector<double> face_sigmas;
     double worst_ridge = 0.0;
