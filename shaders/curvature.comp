@@ -81,8 +81,10 @@ AxisDifference axisDifference(bool fine, ivec2 pixel, ivec2 step, vec4 position,
   // this pixel and one neighbour shows as one step of r much larger than the steps on both sides
   // of it, where a tight smooth bend spreads over several steps. Such a step is not this pixel's
   // footprint: the difference then takes the other side (docs/method.md "Hard edges").
+  vec3 r_plus = vec3(0.0), r_minus = vec3(0.0);  // set wherever the central difference can be used
   if (plus_ok && minus_ok) {
-    vec3 r_plus = reflectedAt(p_plus.xyz, n_plus), r_minus = reflectedAt(p_minus.xyz, n_minus);
+    r_plus = reflectedAt(p_plus.xyz, n_plus);
+    r_minus = reflectedAt(p_minus.xyz, n_minus);
     float step_plus = length(r_plus - reflected), step_minus = length(reflected - r_minus);
     vec4 p_far;
     vec3 n_far;
@@ -104,7 +106,7 @@ AxisDifference axisDifference(bool fine, ivec2 pixel, ivec2 step, vec4 position,
   if (central) {
     d.dp = 0.5 * (p_plus.xyz - p_minus.xyz);
     d.dn = 0.5 * (n_plus - n_minus);
-    d.reflected_second = reflectedAt(p_plus.xyz, n_plus) + reflectedAt(p_minus.xyz, n_minus) - 2.0 * reflected;
+    d.reflected_second = r_plus + r_minus - 2.0 * reflected;
   } else if (plus_ok && (!minus_ok || jump_plus <= jump_minus)) {
     d.dp = p_plus.xyz - position.xyz;
     d.dn = n_plus - normal;
