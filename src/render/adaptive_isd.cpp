@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "sh/directions.h"
 
 namespace isd::render {
 
@@ -41,7 +42,9 @@ std::string adaptiveStatistics(const sh::AdaptivePathTable& paths, const FrameTi
   for (uint32_t path = 0; path < sh::kPathIsdBase + paths.bucket_degrees.size(); ++path) {
     const uint32_t pixels = timings.path_pixels[path];
     const int degree = path < sh::kPathIsdBase ? lmax : paths.bucket_degrees[path - sh::kPathIsdBase];
-    const int evaluations = path == sh::kPathDelta ? 1 : path == sh::kPathCubature ? 5 : 2 * degree + 1;
+    const int evaluations = path == sh::kPathDelta      ? 1
+                            : path == sh::kPathCubature ? 5
+                                                        : sh::directionCount(degree, sh::kDefaultUsage);
     const std::string name = path == sh::kPathDelta      ? "delta"
                              : path == sh::kPathCubature ? "cubature"
                                                          : "ISD L=" + std::to_string(degree);
@@ -55,7 +58,7 @@ std::string adaptiveStatistics(const sh::AdaptivePathTable& paths, const FrameTi
   }
   char tail[160];
   std::snprintf(tail, sizeof(tail), "; per mirror pixel %.2f bands, %.2f directions (plain ISD: %d, %d)",
-                total ? bands / total : 0.0, total ? directions / total : 0.0, lmax + 1, 2 * lmax + 1);
+                total ? bands / total : 0.0, total ? directions / total : 0.0, lmax + 1, sh::directionCount(lmax, sh::kDefaultUsage));
   return line + tail;
 }
 

@@ -10,7 +10,7 @@
 namespace isd::render {
 
 std::vector<float> groupWeightsByFour(const IsdTableData& table) {
-  const int directions = 2 * table.lmax + 1, groups = (table.lmax + 4) / 4;
+  const int directions = static_cast<int>(table.directions.size()), groups = (table.lmax + 4) / 4;
   const size_t cells = static_cast<size_t>(table.sigma_count) * table.aspect_count;
   std::vector<float> grouped(cells * directions * groups * 4, 0.0f);
   for (size_t cell = 0; cell < cells; ++cell)
@@ -26,8 +26,8 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
                  IsdVariant variant, const std::filesystem::path& shader_cache_dir, const PixelLists& lists,
                  int mode, int list)
     : lists_(lists), list_(list) {
-  const int directions = 2 * table.lmax + 1;
-  if (env.lmax != table.lmax || static_cast<int>(table.directions.size()) != directions ||
+  const int directions = static_cast<int>(table.directions.size());
+  if (env.lmax != table.lmax || directions == 0 ||
       table.weights.size() < static_cast<size_t>(table.sigma_count) * table.aspect_count * (table.lmax + 1) * directions ||
       table.sigma_count < 2 || table.aspect_count < 2)
     throw Error(ExitCode::kInternal, "ISD table and envmap coefficients disagree on their sizes");

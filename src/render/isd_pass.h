@@ -27,13 +27,13 @@ struct IsdTableData {
   int aspect_count = 0;
   float log_sigma_min = 0, log_sigma_step = 0;
   float aspect_min = 0, aspect_step = 0;
-  std::vector<glm::vec4> directions;  // 2 lmax + 1, canonical kernel frame (xyz)
+  std::vector<glm::vec4> directions;  // D of them (sh::DecompositionTable), canonical kernel frame (xyz)
   std::vector<float> weights;         // pi_l lambda_l^m per cell, band, direction (cells beyond
                                       // sigma_count x aspect_count, like the math core's delta cell, are unused)
 };
 
 // The GPU copy of the weights: bands grouped four to a vec4 so one load serves four bands,
-//   grouped[((cell * (2L+1) + m) * G + l/4) * 4 + l%4],  G = (L+4)/4, cell = j * sigma_count + i,
+//   grouped[((cell * D + m) * G + l/4) * 4 + l%4],  G = (L+4)/4, cell = j * sigma_count + i,
 // with zeros for l > L (documented at shared::IsdParams).
 std::vector<float> groupWeightsByFour(const IsdTableData& table);
 

@@ -34,7 +34,7 @@ IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant var
   const std::filesystem::path cache_dir = cacheDirectory();
   const std::filesystem::path cache_file =
       cache_dir / ("table_L" + std::to_string(lmax) + "_" + std::to_string(params.sigma_count) + "x" +
-                   std::to_string(params.aspect_count) + ".bin");
+                   std::to_string(params.aspect_count) + "_" + sh::usageName(params.usage) + ".bin");
 
   std::optional<sh::DecompositionTable> table;
   std::string how;

@@ -10,6 +10,7 @@ add_library(isd_sh STATIC
   sh_projection.cpp
   linear_algebra.cpp
   directions.cpp
+  mirror_pairs.cpp
   kernel.cpp
   decomposition.cpp
   decomposition_table.cpp

@@ -68,7 +68,7 @@ struct AdaptivePathTable {
 AdaptivePathTable buildAdaptivePathTable(const ShCoefficientsRGB& env, const AdaptivePathParams& params);
 
 // Relative cost of each path in basis-function evaluations: delta (L+1)^2, cubature 5 (L+1)^2,
-// ISD at degree d: (2d+1)(d+1)^2.
+// ISD at degree d: D(d) (d+1)^2 with D(d) the default usage's direction count (2 floor(d/2) + 1).
 double pathCost(uint32_t path, const AdaptivePathTable& table);
 
 }  // namespace isd::sh

@@ -92,6 +92,7 @@ ZonalWeights DecompositionTable::lookup(double sigma_major, double aspect) const
   const size_t per_cell = weightsPerCell();
   ZonalWeights result;
   result.lmax = params.lmax;
+  result.directions = static_cast<int>(directions.size());
   result.w.assign(per_cell, 0.0);
   auto accumulate = [&](int cell, double factor) {
     if (factor == 0.0) return;
@@ -127,7 +128,7 @@ DecompositionTable buildDecompositionTable(const DecompositionTableParams& param
   validateTableParams(params);
   DecompositionTable table;
   table.params = params;
-  table.directions = directionSet(params.lmax);
+  table.directions = directionsFor(params.lmax, params.usage);
   const ZonalSolver solver(table.directions, params.lmax, params.usage);
   const size_t per_cell = table.weightsPerCell();
   table.weights.assign((table.cellCount() + 1) * per_cell, 0.0);
@@ -162,7 +163,7 @@ std::vector<uint8_t> serializeTable(const DecompositionTable& table) {
   w.put(int32_t(p.lmax));
   w.put(int32_t(p.sigma_count));
   w.put(int32_t(p.aspect_count));
-  w.put(int32_t(p.usage == DirectionUsage::kSquarePrefix ? 0 : 1));
+  w.put(int32_t(p.usage));
   w.put(p.sigma_min);
   w.put(p.sigma_max);
   w.put(p.aspect_min);
@@ -201,14 +202,15 @@ std::optional<DecompositionTable> deserializeTable(const std::vector<uint8_t>& b
   p.lmax = lmax;
   p.sigma_count = sigma_count;
   p.aspect_count = aspect_count;
-  p.usage = usage == 0 ? DirectionUsage::kSquarePrefix : DirectionUsage::kMinimumNorm;
+  if (usage < 0 || usage > int32_t(DirectionUsage::kMirrorPairs)) return std::nullopt;
+  p.usage = static_cast<DirectionUsage>(usage);
   if (!r.get(p.sigma_min) || !r.get(p.sigma_max) || !r.get(p.aspect_min) || !r.get(table.worst_convergence))
     return std::nullopt;
   if (!(p == expected)) return std::nullopt;
   if (!r.get(hash) || !r.get(direction_count) || !r.get(weight_count)) return std::nullopt;
-  const std::vector<Vec3> current_directions = directionSet(expected.lmax);
+  const std::vector<Vec3> current_directions = directionsFor(expected.lmax, expected.usage);
   if (hash != directionHash(current_directions) || direction_count != current_directions.size()) return std::nullopt;
-  const uint64_t expected_weights = static_cast<uint64_t>(p.sigma_count * p.aspect_count + 1) * (p.lmax + 1) * (2 * p.lmax + 1);
+  const uint64_t expected_weights = static_cast<uint64_t>(p.sigma_count * p.aspect_count + 1) * (p.lmax + 1) * direction_count;
   if (weight_count != expected_weights) return std::nullopt;
   if (body - r.offset != (direction_count * 3 + weight_count) * sizeof(double)) return std::nullopt;
   table.directions.resize(direction_count);

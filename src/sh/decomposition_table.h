@@ -16,8 +16,9 @@
 //   sigma_count * aspect_count (one extra cell at the end);
 //   i_sigma position  = (ln sigma_major - ln sigma_min) / (ln sigma_max - ln sigma_min) * (sigma_count-1)
 //   i_aspect position = (aspect - aspect_min) / (1 - aspect_min) * (aspect_count - 1)
-//   weight(cell, l, m) = gpu_weights[(cell * (L+1) + l) * (2L+1) + m] = pi_l lambda_l^m
-//   for the direction d_m of DecompositionTable::directions (2L+1 of them, canonical frame);
+//   weight(cell, l, m) = gpu_weights[(cell * (L+1) + l) * D + m] = pi_l lambda_l^m
+//   for the direction d_m of DecompositionTable::directions (D of them, canonical frame: 2L+1,
+//   or 2 floor(L/2) + 1 for the default mirror pairs);
 //   no window folded in (the window is in the environment coefficients);
 //   square-prefix tables have zeros at m >= 2l+1.
 //   I = sum_l sum_m weight(l, m) E_l(R d_m), R = [major | minor | centre] in the SH frame.
@@ -49,13 +50,13 @@ void validateTableParams(const DecompositionTableParams& params);
 
 struct DecompositionTable {
   DecompositionTableParams params;
-  std::vector<Vec3> directions;  // 2L+1, canonical kernel frame
-  std::vector<double> weights;   // (cells + 1) * (L+1) * (2L+1), layout above, double
+  std::vector<Vec3> directions;  // D = 2L+1, or 2 floor(L/2) + 1 mirror pairs; canonical kernel frame
+  std::vector<double> weights;   // (cells + 1) * (L+1) * D, layout above, double
   double worst_convergence = 0.0;  // max kernel-coefficient quadrature convergence over cells
 
   int cellCount() const { return params.sigma_count * params.aspect_count; }
   int deltaCell() const { return cellCount(); }
-  int weightsPerCell() const { return (params.lmax + 1) * (2 * params.lmax + 1); }
+  int weightsPerCell() const { return (params.lmax + 1) * static_cast<int>(directions.size()); }
   double gridSigma(int i_sigma) const;
   double gridAspect(int i_aspect) const;
   // The float copy the GPU reads, same layout.
@@ -67,12 +68,12 @@ struct DecompositionTable {
   ZonalWeights lookup(double sigma_major, double aspect) const;
 };
 
-// Builds the table with directionSet(params.lmax) on `threads` threads (0: hardware threads).
+// Builds the table with directionsFor(params.lmax, params.usage) on `threads` threads (0: hardware threads).
 DecompositionTable buildDecompositionTable(const DecompositionTableParams& params, int threads = 0);
 
 // Binary cache format (little-endian, docs/math.md):
 //   char magic[8] = "ISDZTAB\0"; uint32 version = 1; int32 lmax, sigma_count, aspect_count,
-//   usage; float64 sigma_min, sigma_max, aspect_min, worst_convergence; uint64 direction_hash
+//   usage (0 square prefix, 1 minimum norm, 2 mirror pairs); float64 sigma_min, sigma_max, aspect_min, worst_convergence; uint64 direction_hash
 //   (FNV-1a of the direction doubles); uint64 direction_count, weight_count; then the direction
 //   doubles (xyz) and the weight doubles; then uint64 FNV-1a-64 checksum of everything before it.
 std::vector<uint8_t> serializeTable(const DecompositionTable& table);

@@ -8,8 +8,10 @@
 #include <string>
 
 #include "core/error.h"
+#include "sh/mirror_pairs.h"
 #include "sh/sh_basis.h"
 #include "sh/sh_eval.h"
+#include "sh/splitmix64.h"
 
 namespace isd::sh {
 namespace {
@@ -23,24 +25,6 @@ constexpr int kShippedCount = sizeof(kShippedDirections) / sizeof(kShippedDirect
 constexpr int kHighSetOffset = (kShippedContiguousDegree + 1) * (kShippedContiguousDegree + 1);
 static_assert(kShippedCount == kHighSetOffset + 2 * kShippedHighDegree + 1, "direction_data.inc is stale");
 
-// splitmix64: a small, fully specified generator, so the construction is reproducible on every
-// platform and standard library (std:: distributions are not).
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-  Vec3 direction() {  // uniform on the sphere (Archimedes: z uniform)
-    const double z = 2.0 * uniform() - 1.0, phi = 2.0 * std::numbers::pi * uniform();
-    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-};
-
 // The 2l+1 band-l values y_l^k(d), k = -l..l.
 std::vector<double> bandValues(const ShEvaluator<double>& evaluator, int l, Vec3 d, std::vector<double>& scratch) {
   evaluator.evaluate(d.x, d.y, d.z, scratch.data());
@@ -50,7 +34,12 @@ std::vector<double> bandValues(const ShEvaluator<double>& evaluator, int l, Vec3
 }  // namespace
 
 const char* usageName(DirectionUsage usage) {
-  return usage == DirectionUsage::kSquarePrefix ? "square-prefix" : "minimum-norm";
+  switch (usage) {
+    case DirectionUsage::kSquarePrefix: return "square-prefix";
+    case DirectionUsage::kMinimumNorm: return "minimum-norm";
+    case DirectionUsage::kMirrorPairs: return "mirror-pairs";
+  }
+  return "?";
 }
 
 std::vector<int> shippedDegrees() {
@@ -160,6 +149,14 @@ std::vector<Vec3> buildNestedDirections(int lmax, uint64_t seed, const Direction
     }
   }
   return directions;
+}
+
+std::vector<Vec3> directionsFor(int lmax, DirectionUsage usage) {
+  return usage == DirectionUsage::kMirrorPairs ? mirrorPairDirections(lmax) : directionSet(lmax);
+}
+
+int directionCount(int lmax, DirectionUsage usage) {
+  return usage == DirectionUsage::kMirrorPairs ? mirrorPairDirectionCount(lmax) : 2 * lmax + 1;
 }
 
 namespace {

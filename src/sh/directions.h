@@ -24,12 +24,16 @@
 
 namespace isd::sh {
 
-// How band l uses the 2L+1 directions (docs/math.md):
-//  kSquarePrefix: the first 2l+1 directions, square M_l, lambda_l = M_l^-1 K_l.
-//  kMinimumNorm:  all 2L+1, M_l is (2l+1) x (2L+1), lambda_l = M_l^T (M_l M_l^T)^-1 K_l. Costs
-//                 nothing extra per pixel; the project default because it conditions better.
-enum class DirectionUsage { kSquarePrefix, kMinimumNorm };
-constexpr DirectionUsage kDefaultUsage = DirectionUsage::kMinimumNorm;
+// How band l uses the directions (docs/math.md):
+//  kSquarePrefix: the first 2l+1 of the 2L+1 shared directions, square M_l, lambda_l = M_l^-1 K_l.
+//  kMinimumNorm:  all 2L+1, M_l is (2l+1) x (2L+1), lambda_l = M_l^T (M_l M_l^T)^-1 K_l.
+//  kMirrorPairs:  the kernel's own symmetry (sh/mirror_pairs.h): its band-l coefficients lie in
+//                 the floor(l/2)+1 even-order cosine terms, which mirror-symmetric pairs of lobes
+//                 span, so 2 floor(L/2) + 1 directions (L+1 or L) serve every band, minimum norm
+//                 within that subspace. The project default: half the directions of the others
+//                 per pixel, and better conditioned.
+enum class DirectionUsage { kSquarePrefix, kMinimumNorm, kMirrorPairs };
+constexpr DirectionUsage kDefaultUsage = DirectionUsage::kMirrorPairs;
 const char* usageName(DirectionUsage usage);
 
 constexpr uint64_t kShippedDirectionSeed = 20151102;  // seed of every shipped set
@@ -47,6 +51,11 @@ std::vector<Vec3> shippedDirections(int lmax);
 // kShippedPolishIterations) (slow for large L; throws kUsage beyond kMaxDirectionDegree).
 constexpr int kMaxDirectionDegree = 200;
 std::vector<Vec3> directionSet(int lmax);
+// The set a usage decomposes on: mirrorPairDirections(lmax) (sh/mirror_pairs.h) for kMirrorPairs,
+// else directionSet(lmax).
+std::vector<Vec3> directionsFor(int lmax, DirectionUsage usage);
+// Its size: 2 floor(L/2) + 1 for kMirrorPairs, else 2L+1.
+int directionCount(int lmax, DirectionUsage usage);
 
 struct DirectionBuildOptions {
   int candidates_per_band = 300;  // random candidates drawn per band (more is not better: the

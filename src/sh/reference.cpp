@@ -14,7 +14,7 @@ std::array<double, 3> isdSum(const ZonalWeights& weights, const std::vector<Vec3
                              const ShCoefficientsRGB& env, const Rotation& rotation) {
   const int lmax = weights.lmax;
   const int bands = std::min(lmax, env.lmax);
-  const int stride = 2 * lmax + 1;
+  const int stride = weights.directions;
   const ShEvaluator<Real> evaluator(bands);
   std::vector<Real> basis(evaluator.count());
   std::vector<Real> env_real(3 * evaluator.count());

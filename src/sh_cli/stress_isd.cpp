@@ -74,7 +74,7 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
     if (options.quick && lmax > 15) break;
     const auto start = std::chrono::steady_clock::now();
     const sh::ShCoefficientsRGB env = testEnvironment(lmax, options, env_name);
-    const sh::ZonalSolver solver(sh::directionSet(lmax), lmax, sh::kDefaultUsage);
+    const sh::ZonalSolver solver(sh::directionsFor(lmax, sh::kDefaultUsage), lmax, sh::kDefaultUsage);
     const int rotations = lmax >= 40 ? 1 : 2;
     std::vector<double> double_errors, float_errors;
     double worst_double = 0.0, worst_float = 0.0;

@@ -44,7 +44,7 @@ struct CpuIsd {
 
   // The pass's rules (shaders/isd.comp): delta below the table, clamped above, bilinear inside.
   glm::dvec3 integrate(glm::dvec3 r, glm::dvec3 t, double sigma_major, double sigma_minor) const {
-    const int lmax = table.lmax, directions = 2 * lmax + 1;
+    const int lmax = table.lmax, directions = static_cast<int>(table.directions.size());
     double sigma_position = (std::log(std::max(sigma_major, 1e-30)) - table.log_sigma_min) / table.log_sigma_step;
     if (!(sigma_position >= 0.0)) {
       glm::dvec3 sum(0.0);

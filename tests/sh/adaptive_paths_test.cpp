@@ -151,7 +151,8 @@ TEST(AdaptivePaths, PathCostsAndLadder) {
   const AdaptivePathTable table = buildAdaptivePathTable(decayingEnvironment(15, 1), {});
   EXPECT_EQ(pathCost(kPathDelta, table), 256.0);
   EXPECT_EQ(pathCost(kPathCubature, table), 5.0 * 256.0);
-  EXPECT_EQ(pathCost(kPathIsdBase + 4, table), 31.0 * 256.0);
+  // Full ISD at L = 15 on the default mirror-pair set: 2 * 7 + 1 = 15 directions of 256 basis functions.
+  EXPECT_EQ(pathCost(kPathIsdBase + 4, table), 15.0 * 256.0);
   EXPECT_THROW(buildAdaptivePathTable(decayingEnvironment(3, 1), AdaptivePathParams{-1.0}), isd::Error);
 }
 

@@ -58,7 +58,7 @@ Rotation randomRotation(std::mt19937& rng) {
 }
 
 ZonalWeights decompose(const KernelShape& shape, int lmax) {
-  const ZonalSolver solver(directionSet(lmax), lmax, kDefaultUsage);
+  const ZonalSolver solver(directionsFor(lmax, kDefaultUsage), lmax, kDefaultUsage);
   return solver.solve(kernelShCoefficients(shape, lmax).values);
 }
 
@@ -68,11 +68,12 @@ double meanRadiance(const ShCoefficientsRGB& env, int c) { return std::abs(env.r
 const KernelShape kShapes[] = {{0.02, 0.02}, {0.15, 0.05}, {0.6, 0.6}, {1.2, 0.1}};
 
 // White furnace: a constant environment (only e_0^0) integrates to that constant for every
-// kernel and rotation, both usages (sum_m w_{0,m} = 1 exactly up to rounding: 1e-13).
+// kernel and rotation, every usage (sum_m w_{0,m} = 1 exactly up to rounding: 1e-13).
 TEST(Isd, WhiteFurnace) {
   std::mt19937 rng(8);
-  for (DirectionUsage usage : {DirectionUsage::kMinimumNorm, DirectionUsage::kSquarePrefix}) {
-    const ZonalSolver solver(directionSet(15), 15, usage);
+  for (DirectionUsage usage :
+       {DirectionUsage::kMinimumNorm, DirectionUsage::kSquarePrefix, DirectionUsage::kMirrorPairs}) {
+    const ZonalSolver solver(directionsFor(15, usage), 15, usage);
     ShCoefficientsRGB env(15, Window::kNone);
     env.rgb[0] = {0.7 * std::sqrt(4.0 * kPi), 1.0 * std::sqrt(4.0 * kPi), 2.5 * std::sqrt(4.0 * kPi)};
     for (const KernelShape& shape : kShapes) {
@@ -96,7 +97,7 @@ TEST(Isd, EqualsBruteForceInDouble) {
     for (const KernelShape& shape : kShapes) {
       const ZonalWeights w = decompose(shape, lmax);
       const Rotation rotation = randomRotation(rng);
-      const auto isd = isdIntegral(w, directionSet(lmax), env, rotation);
+      const auto isd = isdIntegral(w, directionsFor(lmax, kDefaultUsage), env, rotation);
       const auto brute = bruteForceIntegral(shape, rotation, env);
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(isd[c], brute[c], 1e-8 * meanRadiance(env, c))
@@ -106,14 +107,14 @@ TEST(Isd, EqualsBruteForceInDouble) {
 }
 
 // Float ISD (the GPU's arithmetic) stays within 1e-4 of brute force at L = 15: the float
-// budget of background.md section 2 (1.3e-4 worst for a cond ~30 set; ours is cond 10).
+// budget of background.md section 2 (1.3e-4 worst for a cond ~30 set; the mirror-pair set is cond 4.9).
 TEST(Isd, FloatEvaluationWithinBudget) {
   std::mt19937 rng(10);
   const ShCoefficientsRGB env = randomLobes(3).coefficients(15);
   for (const KernelShape& shape : kShapes) {
     const ZonalWeights w = decompose(shape, 15);
     const Rotation rotation = randomRotation(rng);
-    const auto value = isdIntegralFloat(w, directionSet(15), env, rotation);
+    const auto value = isdIntegralFloat(w, directionsFor(15, kDefaultUsage), env, rotation);
     const auto brute = bruteForceIntegral(shape, rotation, env);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(value[c], brute[c], 1e-4 * meanRadiance(env, c));
   }
@@ -129,8 +130,8 @@ TEST(Isd, JointRotationLeavesTheIntegralUnchanged) {
     const ZonalWeights w = decompose(shape, 15);
     const Rotation r = randomRotation(rng), q = randomRotation(rng);
     const Rotation qr = makeRotation(q.apply(r.major), q.apply(r.minor), q.apply(r.centre));
-    const auto before = isdIntegral(w, directionSet(15), env, r);
-    const auto after = isdIntegral(w, directionSet(15), lobes.coefficients(15, &q), qr);
+    const auto before = isdIntegral(w, directionsFor(15, kDefaultUsage), env, r);
+    const auto after = isdIntegral(w, directionsFor(15, kDefaultUsage), lobes.coefficients(15, &q), qr);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(before[c], after[c], 1e-12 * meanRadiance(env, c));
   }
 }
@@ -143,7 +144,7 @@ TEST(Isd, SigmaToZeroGivesThePointValue) {
   std::mt19937 rng(12);
   const Rotation rotation = randomRotation(rng);
   const auto point = evaluateExpansion(env, rotation.centre);
-  const ZonalSolver solver(directionSet(15), 15, kDefaultUsage);
+  const ZonalSolver solver(directionsFor(15, kDefaultUsage), 15, kDefaultUsage);
   const auto delta = isdIntegral(solver.solve(deltaKernelCoefficients(15)), solver.directions(), env, rotation);
   const auto narrow = isdIntegral(decompose({1e-3, 1e-3}, 15), solver.directions(), env, rotation);
   const auto wider = isdIntegral(decompose({1e-2, 1e-2}, 15), solver.directions(), env, rotation);

@@ -48,7 +48,8 @@ TEST(DecompositionTable, ExactAtGridNodes) {
 TEST(DecompositionTable, GpuLayoutAndUnitIntegralPerCell) {
   const DecompositionTable& table = smallTable();
   const std::vector<float> gpu = table.gpuWeights();
-  const int lmax = 5, stride = 2 * lmax + 1;
+  const int lmax = 5, stride = static_cast<int>(table.directions.size());
+  ASSERT_EQ(stride, directionCount(lmax, table.params.usage));
   ASSERT_EQ(gpu.size(), static_cast<size_t>(table.cellCount() + 1) * (lmax + 1) * stride);
   for (int cell = 0; cell <= table.cellCount(); ++cell) {
     double sum = 0.0;
