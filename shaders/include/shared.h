@@ -149,7 +149,8 @@ ISD_STRUCT(ShadeUniforms) {
 // with log(sigma_major) = log_sigma_min + i * log_sigma_step and
 // aspect = sigma_minor / sigma_major = aspect_min + j * aspect_step.
 ISD_STRUCT(IsdParams) {
-  ivec4 grid;   // x = sigma_count, y = aspect_count, z = direction_count (2L+1), w = lmax
+  ivec4 grid;   // x = sigma_count, y = aspect_count, w = lmax, z = direction_count D:
+                // 2 floor(L/2) + 1 mirror pairs (sh/mirror_pairs.h), or 2L+1
   vec4 range;   // x = log_sigma_min, y = log_sigma_step, z = aspect_min, w = aspect_step
   ivec4 size;   // x = width, y = height, z = the pixel list this dispatch reads
 };

@@ -1,7 +1,9 @@
-// `isd stress` section: cond(M_l) of the shipped sets against random and Fibonacci sets.
+// `isd stress` section: cond(M_l) of the shipped sets against random and Fibonacci sets, and of
+// the default mirror-pair sets (sh/mirror_pairs.h) on the kernel's symmetric subspace.
 #include <algorithm>
 
 #include "sh/directions.h"
+#include "sh/mirror_pairs.h"
 #include "sh_cli/stress_report.h"
 
 namespace isd::sh_cli {
@@ -35,6 +37,7 @@ void stressConditioning(StressReport& report, const StressOptions& options) {
 
   std::vector<std::vector<std::string>> rows;
   std::string summary = "Worst cond(M_l) of the shipped sets, minimum norm:";
+  std::string pairs_summary = "Worst cond of the default mirror-pair sets (half the directions):";
   double worst_square = 0.0;
   for (int lmax : {5, 10, 15, 20, 30, 40, 80}) {
     if (options.quick && lmax > 30) break;
@@ -45,18 +48,26 @@ void stressConditioning(StressReport& report, const StressOptions& options) {
     const auto rnd = sh::bandConditionNumbers(sh::randomDirections(2 * lmax + 1, 7), lmax, DirectionUsage::kMinimumNorm);
     const auto fib = sh::bandConditionNumbers(sh::fibonacciDirections(2 * lmax + 1), lmax, DirectionUsage::kMinimumNorm);
     const auto fib_sq = sh::bandConditionNumbers(sh::fibonacciDirections(2 * lmax + 1), lmax, DirectionUsage::kSquarePrefix);
+    const auto pairs = sh::mirrorPairConditionNumbers(sh::mirrorPairDirections(lmax), lmax);
     summary += " L = " + std::to_string(lmax) + ": **" + formatNumber(worst(mn)) + "**;";
+    pairs_summary += " L = " + std::to_string(lmax) + ": **" + formatNumber(worst(pairs)) + "** (" +
+                     std::to_string(sh::mirrorPairDirectionCount(lmax)) + " directions);";
     worst_square = std::max(worst_square, worst(sq));
     rows.push_back({std::to_string(lmax), formatNumber(worst(mn)), std::to_string(worst_band), formatNumber(worst(sq)),
                     formatNumber(worst(rnd)), formatNumber(worst(fib)), formatNumber(worst(fib_sq)),
-                    formatNumber(sh::minimumAntipodalSeparation(set) * 180.0 / 3.141592653589793)});
+                    formatNumber(sh::minimumAntipodalSeparation(set) * 180.0 / 3.141592653589793),
+                    formatNumber(worst(pairs))});
   }
   report.paragraph("Worst cond(M_l) over l <= L. Targets (issue 3, minimum-norm): <= 35 at L = 15, <= 80 at "
-                   "L = 30, <= 160 at L = 80. The project uses the minimum-norm usage (DirectionUsage::kMinimumNorm).");
+                   "L = 30, <= 160 at L = 80, for the general sets of 2L+1 (minimum-norm usage, "
+                   "DirectionUsage::kMinimumNorm). The last column is the default decomposition "
+                   "(DirectionUsage::kMirrorPairs, docs/math.md section 3.1): 2 floor(L/2) + 1 mirror-symmetric "
+                   "directions spanning only the kernel's even cosine terms, cond of its orbit matrices.");
   report.finding(summary + " targets 35 / 80 / 160 at L = 15 / 30 / 80. Square-prefix use of the same sets reaches " +
-                 formatNumber(worst_square) + ", so the minimum-norm usage is the one shipped (chosen by measurement).");
+                 formatNumber(worst_square) + ", so the minimum-norm usage is the general one (chosen by measurement).");
+  report.finding(pairs_summary);
   report.table({"L", "shipped min-norm", "worst band", "shipped square-prefix", "random min-norm",
-                "Fibonacci min-norm", "Fibonacci square", "min antipodal sep. (deg)"},
+                "Fibonacci min-norm", "Fibonacci square", "min antipodal sep. (deg)", "mirror pairs"},
                rows);
 }
 
