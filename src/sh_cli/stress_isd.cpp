@@ -111,7 +111,7 @@ void stressIsdError(StressReport& report, const StressOptions& options) {
   report.paragraph("|I_ISD - I_brute| / (mean radiance), worst channel, over sigma_major in {" +
                    formatNumber(sigmas.front()) + ", 0.02, 0.1, 0.4, " + formatNumber(sigmas.back()) +
                    "} rad (the table's range) x aspect in {1, 0.3, 0.05} x 1-2 rotations. Lambda solved directly "
-                   "for each kernel (minimum-norm, shipped directions); float = float directions, float "
+                   "for each kernel (the default mirror-pair decomposition, docs/math.md 3.1); float = float directions, float "
                    "recurrence, float weights and sums, as on the GPU. Brute force: Gauss-Legendre x trapezoid in "
                    "the kernel frame against E_L (refinement 2, 1 for L >= 40).");
   report.table({"L", "environment", "cases", "double max", "double median", "float max", "float median",
