@@ -53,6 +53,9 @@ constexpr const char* kRenderHelp =
     "  --isd-variant auto|generated|generic  generated: constants baked into a run-time compiled\n"
     "                               shader (fast on lavapipe, L <= 30); generic: loops over buffers;\n"
     "                               auto (default): generated up to L = 30, generic above\n"
+    "  --isd-directions pairs|general  (isd) the decomposition's lobes: pairs (default), the kernel's\n"
+    "                               mirror pairs, 2 floor(L/2) + 1 of them; general: 2L+1 (the same\n"
+    "                               integral, twice the work; for comparison)\n"
     "  --adaptive on|off|bands      (isd) on (default): each mirror pixel takes the cheapest of delta\n"
     "                               (E_L at r), 5-point cubature, ISD with high bands dropped, full ISD,\n"
     "                               whose estimated error is within --tolerance; bands: delta and\n"
@@ -142,7 +145,7 @@ void writeAovs(const std::filesystem::path& dir, const render::KernelImages& ker
 int runRender(const Words& words) {
   Args args(words,
             {"scene", "env", "out", "png", "width", "height", "camera", "eye", "target", "fov", "exposure",
-             "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "aov", "frames",
+             "method", "mirror", "device", "ssaa", "env-mode", "lmax", "window", "isd-variant", "isd-directions", "aov", "frames",
              "fxaa-preset", "orbit", "adaptive", "tolerance", "lmax-tolerance", "footprint"},
             {"help", "validation"});
   if (args.has("help")) {
@@ -178,6 +181,13 @@ int runRender(const Words& words) {
   if (precompute_options.variant != "auto" && precompute_options.variant != "generated" &&
       precompute_options.variant != "generic")
     throw Error(ExitCode::kUsage, "--isd-variant must be 'auto', 'generated' or 'generic'");
+  const std::string directions = args.getString("isd-directions", "pairs");
+  if (directions != "pairs" && directions != "general")
+    throw Error(ExitCode::kUsage, "--isd-directions must be 'pairs' or 'general' (got '" + directions + "')");
+  if (args.has("isd-directions") && request.method != render::Method::kIsd)
+    throw Error(ExitCode::kUsage, "--isd-directions goes with --method isd");
+  precompute_options.directions =
+      directions == "pairs" ? sh::DirectionUsage::kMirrorPairs : sh::DirectionUsage::kMinimumNorm;
   const int frames = args.getInt("frames", 1);
   if (frames < 1 || frames > 1000) throw Error(ExitCode::kUsage, "--frames must be in 1..1000");
   const std::string mirror = args.getString("mirror", "all");

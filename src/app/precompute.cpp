@@ -88,7 +88,8 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
 
   render::IsdTableTiming table_timing;
   const render::IsdVariant variant = result.variant == "generic" ? render::IsdVariant::kGeneric : render::IsdVariant::kGenerated;
-  settings.isd = render::makeIsdSetup(result.lmax, result.band_limited.coefficients, variant, &table_timing);
+  settings.isd =
+      render::makeIsdSetup(result.lmax, result.band_limited.coefficients, variant, options.directions, &table_timing);
   std::printf("ISD table: %s in %.1f ms\n", table_timing.description.c_str(), table_timing.ms);
   result.ms += table_timing.ms;
   if (options.env_full) {
@@ -119,6 +120,7 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
     render::AdaptiveIsdTiming adaptive_timing;
     sh::AdaptivePathParams params = options.adaptive_params;
     params.cubature = options.adaptive == "on";
+    params.usage = options.directions;
     render::addAdaptiveIsd(settings, params, &adaptive_timing);
     std::printf("adaptive ISD (%s, tolerance %g): path table and bucket setups in %.1f ms (%s)\n",
                 params.cubature ? "delta, cubature, ISD ladder" : "delta and ISD ladder", params.tolerance,

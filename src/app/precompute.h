@@ -23,6 +23,7 @@ struct PrecomputeOptions {
   int lmax_auto_cap = 30;      // --lmax auto stays within the fast generated shaders
   sh::Window window = sh::kDefaultWindow;
   std::string variant = "auto";  // auto|generated|generic
+  sh::DirectionUsage directions = sh::kDefaultUsage;  // --isd-directions pairs|general
   std::string adaptive = "on";   // on|bands|off
   sh::AdaptivePathParams adaptive_params;
 };

@@ -12,6 +12,7 @@ void addAdaptiveIsd(RenderSettings& settings, const sh::AdaptivePathParams& para
   if (!settings.isd) throw Error(ExitCode::kInternal, "adaptive ISD needs the degree-L ISD setup");
   auto start = std::chrono::steady_clock::now();
   const IsdSetup& full = *settings.isd;
+  if (params.usage != full.usage) throw Error(ExitCode::kInternal, "adaptive path costs and ISD table disagree on the decomposition");
   sh::AdaptivePathTable paths = sh::buildAdaptivePathTable(full.env, params);
   std::vector<bool> used(paths.bucket_degrees.size(), false);
   for (uint32_t path : paths.path)
@@ -23,7 +24,7 @@ void addAdaptiveIsd(RenderSettings& settings, const sh::AdaptivePathParams& para
     const int degree = paths.bucket_degrees[b];
     IsdTableTiming table_timing;
     settings.isd_buckets[b] =
-        makeIsdSetup(degree, sh::truncateCoefficients(full.env, degree), full.variant, &table_timing);
+        makeIsdSetup(degree, sh::truncateCoefficients(full.env, degree), full.variant, full.usage, &table_timing);
     description += (description.empty() ? "" : "; ") + std::string("L = ") + std::to_string(degree) + " table " +
                    table_timing.description.substr(0, table_timing.description.find(','));
   }
@@ -44,7 +45,7 @@ std::string adaptiveStatistics(const sh::AdaptivePathTable& paths, const FrameTi
     const int degree = path < sh::kPathIsdBase ? lmax : paths.bucket_degrees[path - sh::kPathIsdBase];
     const int evaluations = path == sh::kPathDelta      ? 1
                             : path == sh::kPathCubature ? 5
-                                                        : sh::directionCount(degree, sh::kDefaultUsage);
+                                                        : sh::directionCount(degree, paths.params.usage);
     const std::string name = path == sh::kPathDelta      ? "delta"
                              : path == sh::kPathCubature ? "cubature"
                                                          : "ISD L=" + std::to_string(degree);
@@ -58,7 +59,7 @@ std::string adaptiveStatistics(const sh::AdaptivePathTable& paths, const FrameTi
   }
   char tail[160];
   std::snprintf(tail, sizeof(tail), "; per mirror pixel %.2f bands, %.2f directions (plain ISD: %d, %d)",
-                total ? bands / total : 0.0, total ? directions / total : 0.0, lmax + 1, sh::directionCount(lmax, sh::kDefaultUsage));
+                total ? bands / total : 0.0, total ? directions / total : 0.0, lmax + 1, sh::directionCount(lmax, paths.params.usage));
   return line + tail;
 }
 

@@ -27,10 +27,12 @@ std::vector<uint8_t> readBytes(const std::filesystem::path& path) {
 
 }  // namespace
 
-IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, IsdTableTiming* timing) {
+IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, sh::DirectionUsage usage,
+                      IsdTableTiming* timing) {
   auto start = std::chrono::steady_clock::now();
   sh::DecompositionTableParams params;
   params.lmax = lmax;
+  params.usage = usage;
   const std::filesystem::path cache_dir = cacheDirectory();
   const std::filesystem::path cache_file =
       cache_dir / ("table_L" + std::to_string(lmax) + "_" + std::to_string(params.sigma_count) + "x" +
@@ -62,6 +64,7 @@ IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant var
   setup.table.weights = table->gpuWeights();
   setup.env = env;
   setup.variant = variant;
+  setup.usage = usage;
   setup.shader_cache_dir = cache_dir;
   if (timing) {
     timing->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -18,7 +18,10 @@ struct IsdTableTiming {
   std::string description;  // "built" / "read from cache FILE", grid size
 };
 
-IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, IsdTableTiming* timing);
+// The degree-L table of `usage`'s decomposition (the default mirror pairs, or the general 2L+1
+// sets: `--isd-directions general`), read from the cache or built.
+IsdSetup makeIsdSetup(int lmax, const sh::ShCoefficientsRGB& env, IsdVariant variant, sh::DirectionUsage usage,
+                      IsdTableTiming* timing);
 
 
 }  // namespace isd::render

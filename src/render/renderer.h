@@ -34,6 +34,7 @@ struct IsdSetup {
   IsdTableData table;
   sh::ShCoefficientsRGB env;  // windowed, lmax == table.lmax
   IsdVariant variant = IsdVariant::kGenerated;
+  sh::DirectionUsage usage = sh::kDefaultUsage;  // the table's decomposition
   std::filesystem::path shader_cache_dir;
 };
 

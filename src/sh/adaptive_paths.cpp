@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "sh/directions.h"
 
 namespace isd::sh {
 namespace {
@@ -129,7 +128,7 @@ double pathCost(uint32_t path, const AdaptivePathTable& table) {
   if (path == kPathDelta) return full;
   if (path == kPathCubature) return 5.0 * full;
   const int d = table.bucket_degrees.at(path - kPathIsdBase);
-  return double(directionCount(d, kDefaultUsage)) * (d + 1.0) * (d + 1.0);
+  return double(directionCount(d, table.params.usage)) * (d + 1.0) * (d + 1.0);
 }
 
 }  // namespace isd::sh

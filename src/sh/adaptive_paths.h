@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sh/directions.h"
 #include "sh/sh_coefficients.h"
 
 namespace isd::sh {
@@ -49,6 +50,7 @@ struct AdaptivePathParams {
   int sigma_count = 48;  // log-spaced sigma_major cells over [sigma_min, sigma_max)
   double sigma_min = 1e-4, sigma_max = 2.0;
   int aspect_count = 16;  // aspect = sigma_minor / sigma_major in [j, j+1) / aspect_count
+  DirectionUsage usage = kDefaultUsage;  // the ISD paths' decomposition (their direction count)
 };
 
 // path[j * sigma_count + i] for sigma_major in cell i, aspect in cell j. Each cell takes the
@@ -68,7 +70,8 @@ struct AdaptivePathTable {
 AdaptivePathTable buildAdaptivePathTable(const ShCoefficientsRGB& env, const AdaptivePathParams& params);
 
 // Relative cost of each path in basis-function evaluations: delta (L+1)^2, cubature 5 (L+1)^2,
-// ISD at degree d: D(d) (d+1)^2 with D(d) the default usage's direction count (2 floor(d/2) + 1).
+// ISD at degree d: D(d) (d+1)^2 with D(d) the direction count of params.usage (2 floor(d/2) + 1
+// for the default mirror pairs).
 double pathCost(uint32_t path, const AdaptivePathTable& table);
 
 }  // namespace isd::sh

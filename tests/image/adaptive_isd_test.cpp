@@ -57,7 +57,7 @@ class AdaptiveIsd : public ::testing::Test {
     render::RenderSettings settings;
     settings.width = kWidth;
     settings.height = kHeight;
-    settings.isd = render::makeIsdSetup(15, env_.coefficients, render::IsdVariant::kGenerated, nullptr);
+    settings.isd = render::makeIsdSetup(15, env_.coefficients, render::IsdVariant::kGenerated, sh::kDefaultUsage, nullptr);
     if (tolerance >= 0) {
       sh::AdaptivePathParams params;
       params.tolerance = tolerance;
@@ -121,7 +121,7 @@ TEST_F(AdaptiveIsd, SceneWithoutMirrorsBuildsNoFilterPipelines) {
   settings.width = 64;
   settings.height = 48;
   settings.mirror_mode = shared::kMirrorMetallic;
-  settings.isd = render::makeIsdSetup(15, env_.coefficients, render::IsdVariant::kGenerated, nullptr);
+  settings.isd = render::makeIsdSetup(15, env_.coefficients, render::IsdVariant::kGenerated, sh::kDefaultUsage, nullptr);
   render::addAdaptiveIsd(settings, {}, nullptr);
   render::Renderer renderer(sharedContext(), s, env_.image, settings);
   EXPECT_FALSE(renderer.hasMirrors());

@@ -93,6 +93,14 @@ TEST_F(CliErrors, BadFootprintOption) {
   }
 }
 
+TEST_F(CliErrors, BadIsdDirectionsOption) {
+  for (const char* option : {"--method isd --isd-directions fibonacci", "--method none --isd-directions general"}) {
+    RunResult run = runIsd(std::string("render ") + option + outputs());
+    EXPECT_EQ(run.exit_code, 2) << option << ": " << run.output;
+    EXPECT_NE(run.output.find("--isd-directions"), std::string::npos) << run.output;
+  }
+}
+
 TEST_F(CliErrors, NoVulkanDeviceNamesThePackage) {
   RunResult run = runIsd("render" + outputs(), "VK_ICD_FILENAMES=/nonexistent.json VK_DRIVER_FILES=/nonexistent.json");
   EXPECT_EQ(run.exit_code, 6) << run.output;

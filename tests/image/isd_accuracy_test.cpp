@@ -75,7 +75,7 @@ struct CpuIsd {
   }
 };
 
-void checkAgainstCpu(int lmax, render::IsdVariant variant) {
+void checkAgainstCpu(int lmax, render::IsdVariant variant, sh::DirectionUsage usage = sh::kDefaultUsage) {
   std::vector<uint8_t> glb = content::makeDefaultSceneGlb();
   scene::Scene scene = scene::loadGltfFromMemory(glb, ".", "default scene");
   for (auto& material : scene.materials) material.base_color = glm::vec4(1.0f);  // albedo exactly 1
@@ -84,7 +84,7 @@ void checkAgainstCpu(int lmax, render::IsdVariant variant) {
   render::RenderSettings settings;
   settings.width = kWidth;
   settings.height = kHeight;
-  settings.isd = render::makeIsdSetup(lmax, env.coefficients, variant, nullptr);
+  settings.isd = render::makeIsdSetup(lmax, env.coefficients, variant, usage, nullptr);
   render::Renderer renderer(sharedContext(), scene, env.image, settings);
   render::CameraFrame frame = render::makeCameraFrame(scene.cameras.at(0), kWidth, kHeight, 0.01f);
   render::FrameRequest request;
@@ -115,8 +115,9 @@ void checkAgainstCpu(int lmax, render::IsdVariant variant) {
   std::vector<double> sorted = errors;
   std::sort(sorted.begin(), sorted.end());
   double median = sorted[sorted.size() / 2], worst = sorted.back();
-  std::printf("L=%d %s: %zu pixels (%d delta), relative error median %.2e, worst %.2e\n", lmax,
-              variant == render::IsdVariant::kGenerated ? "generated" : "generic", errors.size(), checked_delta, median, worst);
+  std::printf("L=%d %s, %s: %zu pixels (%d delta), relative error median %.2e, worst %.2e\n", lmax,
+              variant == render::IsdVariant::kGenerated ? "generated" : "generic", sh::usageName(usage), errors.size(),
+              checked_delta, median, worst);
   EXPECT_LT(worst, 5e-4);
   EXPECT_LT(median, 1e-5);
 }
@@ -127,6 +128,10 @@ TEST(IsdAccuracy, GeneratedShaderMatchesDoubleAtL30) { checkAgainstCpu(30, rende
 TEST(IsdAccuracy, GenericShaderMatchesDoubleAtL30) { checkAgainstCpu(30, render::IsdVariant::kGeneric); }
 // Beyond kMaxGeneratedDegree lavapipe cannot compile the unrolled shader in time: generic there.
 TEST(IsdAccuracy, GenericShaderMatchesDoubleAtL40) { checkAgainstCpu(40, render::IsdVariant::kGeneric); }
+// The general 2L+1 decomposition (`--isd-directions general`), kept for comparison.
+TEST(IsdAccuracy, GeneralDirectionsMatchDoubleAtL15) {
+  checkAgainstCpu(15, render::IsdVariant::kGenerated, sh::DirectionUsage::kMinimumNorm);
+}
 
 }  // namespace
 }  // namespace isd::test

@@ -30,7 +30,7 @@ TEST(IsdVsReference, IsdRemovesMuchOfTheLookupErrorOnInteriorMirrorPixels) {
   render::RenderSettings settings;
   settings.width = kWidth;
   settings.height = kHeight;
-  settings.isd = render::makeIsdSetup(15, env.coefficients, render::IsdVariant::kGenerated, nullptr);
+  settings.isd = render::makeIsdSetup(15, env.coefficients, render::IsdVariant::kGenerated, sh::kDefaultUsage, nullptr);
   render::Renderer renderer(sharedContext(), scene, env.image, settings);
   render::CameraFrame frame = render::makeCameraFrame(scene.cameras.at(0), kWidth, kHeight, 0.01f);
 
@@ -65,7 +65,7 @@ TEST(IsdVsReference, TwoTimesFootprintBeatsTheOneTimesFootprint) {
     render::RenderSettings settings;
     settings.width = kWidth;
     settings.height = kHeight;
-    settings.isd = render::makeIsdSetup(15, env.coefficients, render::IsdVariant::kGenerated, nullptr);
+    settings.isd = render::makeIsdSetup(15, env.coefficients, render::IsdVariant::kGenerated, sh::kDefaultUsage, nullptr);
     settings.footprint_scale = scale;
     render::Renderer renderer(sharedContext(), scene, env.image, settings);
     images[scale - 1] = renderer.render(frame, {render::Method::kIsd, 1});

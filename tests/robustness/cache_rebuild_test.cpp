@@ -82,7 +82,8 @@ class TableCache : public ::testing::Test {
   }
   std::string setupDescription() {
     render::IsdTableTiming timing;
-    (void)render::makeIsdSetup(2, sh::ShCoefficientsRGB(2, sh::Window::kHann), render::IsdVariant::kGenerated, &timing);
+    (void)render::makeIsdSetup(2, sh::ShCoefficientsRGB(2, sh::Window::kHann), render::IsdVariant::kGenerated,
+                               sh::kDefaultUsage, &timing);
     return timing.description;
   }
   TempDir dir_;
