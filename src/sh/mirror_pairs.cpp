@@ -22,27 +22,35 @@ struct Orbit {
   bool in_x_plane = false;  // x = 0 (else y = 0)
 };
 
+Vec3 firstDirection(const Orbit& o) {
+  const double s = std::sin(o.angle), c = std::cos(o.angle);
+  return o.in_x_plane ? Vec3{0.0, s, c} : Vec3{s, 0.0, c};
+}
+
 std::vector<Vec3> layout(const std::vector<Orbit>& pairs) {
   std::vector<Vec3> directions{{0.0, 0.0, 1.0}};
   for (const Orbit& o : pairs) {
-    const double s = std::sin(o.angle), c = std::cos(o.angle);
-    const Vec3 d = o.in_x_plane ? Vec3{0.0, s, c} : Vec3{s, 0.0, c};
+    const Vec3 d = firstDirection(o);
     directions.push_back(d);
     directions.push_back({-d.x, -d.y, d.z});
   }
   return directions;
 }
 
-// y_l^k at an orbit's first direction for every l <= L, kept per orbit while the builder moves
-// one orbit at a time.
-std::vector<double> orbitValues(const Orbit& o, const ShEvaluator<double>& evaluator) {
-  const double s = std::sin(o.angle), c = std::cos(o.angle);
+// y_l^k at `d` for every l <= the evaluator's degree: per orbit, kept while the builder moves one
+// orbit at a time.
+std::vector<double> valuesAt(const Vec3& d, const ShEvaluator<double>& evaluator) {
   std::vector<double> y(evaluator.count());
-  if (o.in_x_plane)
-    evaluator.evaluate(0.0, s, c, y.data());
-  else
-    evaluator.evaluate(s, 0.0, c, y.data());
+  evaluator.evaluate(d.x, d.y, d.z, y.data());
   return y;
+}
+
+// The values at each orbit's first direction of a mirror-pair set: the centre, then each pair's.
+std::vector<std::vector<double>> orbitValuesOf(const std::vector<Vec3>& directions, int lmax) {
+  const ShEvaluator<double> evaluator(lmax);
+  std::vector<std::vector<double>> values;
+  for (size_t j = 0; j < directions.size(); j += j == 0 ? 1 : 2) values.push_back(valuesAt(directions[j], evaluator));
+  return values;
 }
 
 // (Mbar_l) from the orbits' values: rows k = 0, 2, .. <= l, columns the orbits.
@@ -70,20 +78,15 @@ int mirrorPairOrbitCount(int lmax) { return lmax / 2 + 1; }
 int mirrorPairDirectionCount(int lmax) { return 2 * (lmax / 2) + 1; }
 
 Matrix symmetricZonalMatrix(const std::vector<Vec3>& directions, int l) {
-  const ShEvaluator<double> evaluator(l);
-  std::vector<std::vector<double>> values;
-  for (size_t j = 0; j < directions.size(); j += j == 0 ? 1 : 2) {
-    values.emplace_back(evaluator.count());
-    evaluator.evaluate(directions[j].x, directions[j].y, directions[j].z, values.back().data());
-  }
-  return symmetricMatrix(values, l);
+  return symmetricMatrix(orbitValuesOf(directions, l), l);
 }
 
 std::vector<double> mirrorPairConditionNumbers(const std::vector<Vec3>& directions, int lmax) {
   if (!isMirrorPairSet(directions, lmax))
     throw isd::Error(isd::ExitCode::kInternal, "not a mirror-pair direction set of degree " + std::to_string(lmax));
   std::vector<double> conditions(lmax + 1);
-  for (int l = 0; l <= lmax; ++l) conditions[l] = conditionNumber(symmetricZonalMatrix(directions, l));
+  const std::vector<std::vector<double>> values = orbitValuesOf(directions, lmax);
+  for (int l = 0; l <= lmax; ++l) conditions[l] = conditionNumber(symmetricMatrix(values, l));
   return conditions;
 }
 
@@ -112,8 +115,8 @@ std::vector<Vec3> buildMirrorPairDirections(int lmax, uint64_t seed, int iterati
   SplitMix64 rng{seed ^ 0x6d6972726f72ull};
   // values[0] is the centre's; values[j] that of pair j (pairs[j - 1]).
   auto values_of = [&](const std::vector<Orbit>& pairs) {
-    std::vector<std::vector<double>> values{orbitValues({0.0, false}, evaluator)};
-    for (const Orbit& o : pairs) values.push_back(orbitValues(o, evaluator));
+    std::vector<std::vector<double>> values{valuesAt({0.0, 0.0, 1.0}, evaluator)};
+    for (const Orbit& o : pairs) values.push_back(valuesAt(firstDirection(o), evaluator));
     return values;
   };
   auto random_pairs = [&] {
@@ -143,7 +146,7 @@ std::vector<Vec3> buildMirrorPairDirections(int lmax, uint64_t seed, int iterati
     else
       o.angle = std::clamp(o.angle + step * (2.0 * rng.uniform() - 1.0), kMinAngle, kMaxAngle);
     std::vector<double> previous_values = std::move(values[moved + 1]);
-    values[moved + 1] = orbitValues(o, evaluator);
+    values[moved + 1] = valuesAt(firstDirection(o), evaluator);
     const double c = worstCondition(values, lmax);
     if (c < current) {
       current = c;
