@@ -22,6 +22,7 @@ function(isd_add_test name)
     PROPERTIES ${properties})
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(sh)
 add_subdirectory(content)

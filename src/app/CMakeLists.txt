@@ -1,6 +1,6 @@
 # The `isd` command line. Without Vulkan (ISD_WITH_VULKAN=OFF) it keeps the math-core commands and
 # `render` says why it cannot run. `isd view` comes from src/view when ISD_WITH_VIEWER is on.
-set(ISD_APP_SOURCES main.cpp cmd_metrics.cpp cmd_make_assets.cpp)
+set(ISD_APP_SOURCES main.cpp cmd_metrics.cpp cmd_make_assets.cpp cmd_fma_peak.cpp)
 if(ISD_WITH_VULKAN)
   # What every rendering command reads and prepares from its flags: shared with src/view.
   add_library(isd_app_render STATIC args.cpp render_inputs.cpp precompute.cpp)

@@ -140,6 +140,23 @@ void writeAovs(const std::filesystem::path& dir, const render::KernelImages& ker
               dir.string().c_str());
 }
 
+// Issue 5 states the ISD pass's throughput by its own operation count, about 9.3 flops per SH basis
+// function per direction (the recurrence, the angular terms and the RGB multiply-add), so the
+// figure compares with `isd fma-peak`. Only the table pixels run directions; the delta pixels
+// are one evaluation each and are left out.
+constexpr double kFlopsPerBasisFunction = 9.3;
+
+void printIsdWork(const render::IsdSetup& isd, const render::FrameTimings& timings) {
+  const double pixels = timings.isd_paths.table;
+  const double directions = static_cast<double>(isd.table.directions.size());
+  const double basis = (isd.table.lmax + 1.0) * (isd.table.lmax + 1.0);
+  const double gflop = pixels * directions * basis * kFlopsPerBasisFunction * 1e-9;
+  std::printf("ISD work (issue 5's model, %.1f flops per basis function per direction): %.0f pixels x %.0f "
+              "directions x %.0f basis functions = %.2f GFLOP in %.1f ms: %.1f GFLOP/s\n",
+              kFlopsPerBasisFunction, pixels, directions, basis, gflop, timings.isd_ms,
+              timings.isd_ms > 0.0 ? gflop / (timings.isd_ms * 1e-3) : 0.0);
+}
+
 }  // namespace
 
 int runRender(const Words& words) {
@@ -297,6 +314,7 @@ int runRender(const Words& words) {
   if (settings.isd && !settings.adaptive_paths)
     std::printf("ISD paths: %u table, %u delta (below the table), %u clamped to the widest entry\n",
                 median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);
+  if (settings.isd && !settings.adaptive_paths && !settings.residual) printIsdWork(*settings.isd, median);
   if (settings.adaptive_paths) std::printf("%s\n", render::adaptiveStatistics(*settings.adaptive_paths, median).c_str());
   if (exr_path) std::printf("wrote %s\n", exr_path->string().c_str());
   if (png_path) std::printf("wrote %s\n", png_path->string().c_str());

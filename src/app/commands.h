@@ -16,5 +16,6 @@ int runStress(const Words& words);   // src/sh_cli: `isd stress`
 int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the default scene and envmap
 int runMetrics(const Words& words);     // cmd_metrics.cpp: image error against a reference
 int runSoak(const Words& words);        // cmd_soak.cpp: many frames in one process, memory flat
+int runFmaPeak(const Words& words);     // cmd_fma_peak.cpp: the CPU's measured FMA throughput
 
 }  // namespace isd::app

@@ -18,6 +18,7 @@ constexpr const char* kUsage =
     "  make-assets   write the built-in default scene (.glb) and envmap (.exr)\n"
     "  metrics       error of an image against a reference (RMSE, PSNR), as JSON\n"
     "  soak          many frames in one process; fails if memory grows (docs/robustness.md)\n"
+    "  fma-peak      this CPU's measured FMA throughput, the yardstick for the ISD pass's GFLOP/s\n"
     "run `isd <command> --help` for the options of one command\n";
 
 struct Command {
@@ -33,6 +34,7 @@ constexpr Command kCommands[] = {
     {"make-assets", isd::app::runMakeAssets},
     {"metrics", isd::app::runMetrics},
     {"soak", isd::app::runSoak},
+    {"fma-peak", isd::app::runFmaPeak},
 };
 
 }  // namespace
