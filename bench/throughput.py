@@ -1,0 +1,70 @@
+"""The ISD pass's throughput against this machine's FMA peak, measured side by side (issue 5).
+
+Issue 5 counts the pass's own work at about 9.3 flops per SH basis function per direction and
+asks for at least 40 % of the machine's FMA peak. A shared machine's speed drifts within minutes,
+so each round measures the peak (`isd fma-peak`) and then renders plain ISD on the default scene
+(`--adaptive off`: every table pixel runs every direction), and the share is taken per round.
+"""
+import datetime
+import re
+import statistics
+import subprocess
+
+# (label, render flags, frames per render)
+THROUGHPUT_METHODS = [("pairs L=15", ["--method", "isd", "--lmax", "15", "--adaptive", "off"], 5),
+                      ("general L=15", ["--method", "isd", "--lmax", "15", "--adaptive", "off",
+                                        "--isd-directions", "general"], 5),
+                      ("pairs L=30", ["--method", "isd", "--lmax", "30", "--adaptive", "off"], 3)]
+WORK = re.compile(r"ISD work .*?: (\d+) pixels x (\d+) directions x (\d+) basis functions = ([\d.]+) GFLOP in "
+                  r"([\d.]+) ms: ([\d.]+) GFLOP/s")
+
+
+def fma_peak(isd):
+    text = subprocess.run([isd, "fma-peak", "--trials", "3"], check=True, capture_output=True, text=True).stdout
+    widths = {m.group(1): float(m.group(2)) for m in re.finditer(r"^(\d+-bit [^:]*): ([\d.]+) GFLOP/s", text, re.M)}
+    return float(re.search(r"FMA peak: ([\d.]+) GFLOP/s", text).group(1)), widths
+
+
+def run_throughput(isd, render, width, height, rounds=5):
+    measured = {label: [] for label, _, _ in THROUGHPUT_METHODS}
+    peaks, widths = [], []
+    for r in range(rounds):
+        print(f"ISD throughput against the FMA peak: round {r + 1}/{rounds}", flush=True)
+        peak, by_width = fma_peak(isd)
+        peaks.append(peak)
+        widths.append(by_width)
+        for label, args, frames in THROUGHPUT_METHODS:
+            text = render("throughput_" + label.replace(" ", "_").replace("=", ""), [], args, frames, width, height)[3]
+            found = WORK.search(text)
+            pixels, directions, basis, gflop, ms, rate = found.groups()
+            measured[label].append(dict(pixels=int(pixels), directions=int(directions), basis=int(basis),
+                                        gflop=float(gflop), ms=float(ms), gflops=float(rate), peak=peak))
+    return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, peaks=peaks,
+                widths=widths, rows=measured)
+
+
+def throughput_lines(result):
+    peaks = result["peaks"]
+    width_names = list(result["widths"][0])
+    width_text = ", ".join(f"{name} {statistics.median(w[name] for w in result['widths']):.0f}" for name in width_names)
+    lines = ["## The ISD pass's throughput against the FMA peak (interleaved rounds)", "",
+             f"Measured {result['date']} on the default scene at {result['width']}x{result['height']}: "
+             f"{result['rounds']} rounds, each `isd fma-peak` (this CPU's fused multiply-adds on every hardware "
+             "thread, median of 3 trials per vector width) and then plain ISD (`--adaptive off`) at each setting "
+             "below. Work by issue 5's model: 9.3 flops per SH basis function per direction, over the pixels that "
+             "run the table (the delta pixels are one evaluation each and are left out). The ISD pass is "
+             "fence-timed; the share of the peak is taken per round, and the columns are medians over the rounds "
+             f"(range in brackets). FMA peak, median over the rounds: {statistics.median(peaks):.0f} GFLOP/s "
+             f"({width_text} GFLOP/s by vector width; llvmpipe here compiles for 256-bit vectors). Issue 5 asks "
+             "for at least 40 %.", "",
+             "| plain ISD | directions | GFLOP per frame | ISD pass ms | GFLOP/s | % of the FMA peak |",
+             "|---|---:|---:|---:|---:|---:|"]
+    for label, runs in result["rows"].items():
+        shares = [100 * run["gflops"] / run["peak"] for run in runs]
+        ms = [run["ms"] for run in runs]
+        rates = [run["gflops"] for run in runs]
+        lines.append(f"| {label} | {runs[0]['directions']} | {runs[0]['gflop']:.2f} | "
+                     f"{statistics.median(ms):.1f} ({min(ms):.0f}-{max(ms):.0f}) | "
+                     f"{statistics.median(rates):.1f} | {statistics.median(shares):.1f} "
+                     f"({min(shares):.1f}-{max(shares):.1f}) |")
+    return lines + [""]
