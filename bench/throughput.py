@@ -20,27 +20,32 @@ WORK = re.compile(r"ISD work .*?: (\d+) pixels x (\d+) directions x (\d+) basis 
 
 
 def fma_peak(isd):
-    text = subprocess.run([isd, "fma-peak", "--trials", "3"], check=True, capture_output=True, text=True).stdout
+    """The CPU's FMA peak, its rate per vector width, and a pure-FMA compute shader's rate on the device."""
+    text = subprocess.run([isd, "fma-peak", "--trials", "3", "--vulkan"], check=True, capture_output=True,
+                          text=True).stdout
     widths = {m.group(1): float(m.group(2)) for m in re.finditer(r"^(\d+-bit [^:]*): ([\d.]+) GFLOP/s", text, re.M)}
-    return float(re.search(r"FMA peak: ([\d.]+) GFLOP/s", text).group(1)), widths
+    shader = float(re.search(r"compute shader on .*?: ([\d.]+) GFLOP/s", text).group(1))
+    return float(re.search(r"FMA peak: ([\d.]+) GFLOP/s", text).group(1)), widths, shader
 
 
 def run_throughput(isd, render, width, height, rounds=5):
     measured = {label: [] for label, _, _ in THROUGHPUT_METHODS}
-    peaks, widths = [], []
+    peaks, widths, shaders = [], [], []
     for r in range(rounds):
         print(f"ISD throughput against the FMA peak: round {r + 1}/{rounds}", flush=True)
-        peak, by_width = fma_peak(isd)
+        peak, by_width, shader = fma_peak(isd)
         peaks.append(peak)
         widths.append(by_width)
+        shaders.append(shader)
         for label, args, frames in THROUGHPUT_METHODS:
             text = render("throughput_" + label.replace(" ", "_").replace("=", ""), [], args, frames, width, height)[3]
             found = WORK.search(text)
             pixels, directions, basis, gflop, ms, rate = found.groups()
             measured[label].append(dict(pixels=int(pixels), directions=int(directions), basis=int(basis),
-                                        gflop=float(gflop), ms=float(ms), gflops=float(rate), peak=peak))
+                                        gflop=float(gflop), ms=float(ms), gflops=float(rate), peak=peak,
+                                        shader_peak=shader))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, peaks=peaks,
-                widths=widths, rows=measured)
+                widths=widths, shader_peaks=shaders, rows=measured)
 
 
 def throughput_lines(result):
@@ -56,9 +61,13 @@ def throughput_lines(result):
              "fence-timed; the share of the peak is taken per round, and the columns are medians over the rounds "
              f"(range in brackets). FMA peak, median over the rounds: {statistics.median(peaks):.0f} GFLOP/s "
              f"({width_text} GFLOP/s by vector width; llvmpipe here compiles for 256-bit vectors). Issue 5 asks "
-             "for at least 40 %.", "",
-             "| plain ISD | directions | GFLOP per frame | ISD pass ms | GFLOP/s | % of the FMA peak |",
-             "|---|---:|---:|---:|---:|---:|"]
+             "for at least 40 %. The last column divides by what a compute shader of nothing but independent FMA "
+             "chains reaches on the same device in the same round (`isd fma-peak --vulkan`, shaders/fma_peak.comp): "
+             f"{statistics.median(result['shader_peaks']):.0f} GFLOP/s, "
+             f"{statistics.median(100 * s / p for s, p in zip(result['shader_peaks'], peaks)):.0f} % of the CPU's "
+             "peak, the driver's own ceiling for arithmetic.", "",
+             "| plain ISD | directions | GFLOP per frame | ISD pass ms | GFLOP/s | % of the FMA peak | % of the FMA shader |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
     for label, runs in result["rows"].items():
         shares = [100 * run["gflops"] / run["peak"] for run in runs]
         ms = [run["ms"] for run in runs]
@@ -66,5 +75,6 @@ def throughput_lines(result):
         lines.append(f"| {label} | {runs[0]['directions']} | {runs[0]['gflop']:.2f} | "
                      f"{statistics.median(ms):.1f} ({min(ms):.0f}-{max(ms):.0f}) | "
                      f"{statistics.median(rates):.1f} | {statistics.median(shares):.1f} "
-                     f"({min(shares):.1f}-{max(shares):.1f}) |")
+                     f"({min(shares):.1f}-{max(shares):.1f}) | "
+                     f"{statistics.median(100 * run['gflops'] / run['shader_peak'] for run in runs):.0f} |")
     return lines + [""]

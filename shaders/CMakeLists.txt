@@ -4,7 +4,8 @@
 set(ISD_SHADER_OUT ${CMAKE_BINARY_DIR}/generated/shaders)
 file(MAKE_DIRECTORY ${ISD_SHADER_OUT})
 
-set(ISD_SHADERS gbuffer.vert gbuffer.frag shade.comp curvature.comp isd.comp tonemap.comp fxaa.comp cubemap.comp residual.comp)
+set(ISD_SHADERS gbuffer.vert gbuffer.frag shade.comp curvature.comp isd.comp tonemap.comp fxaa.comp cubemap.comp residual.comp
+                fma_peak.comp)
 set(ISD_SHADER_HEADERS "")
 foreach(shader ${ISD_SHADERS})
   string(REPLACE "." "_" symbol ${shader})

@@ -226,6 +226,18 @@ ISD_STRUCT(ShadePush) {
                        // z: 1 lists mirror pixels (list 0) and leaves them to a later pass
 };
 
+// The FMA-throughput shader (shaders/fma_peak.comp, `isd fma-peak --vulkan`): per invocation,
+// kFmaShaderChains chains x_c <- kFmaShaderA x_c + kFmaShaderB from x_c = c / kFmaShaderChains.
+ISD_CONST(int, kBindingFmaShaderSums, 0);  // std430 float per invocation: the sum of its chains
+ISD_CONST(int, kFmaShaderGroupSize, 64);
+ISD_CONST(int, kFmaShaderChains, 8);   // written out as x0..x7 in the shader
+ISD_CONST(int, kFmaShaderUnroll, 32);  // steps per loop iteration; steps are a multiple of it
+ISD_CONST(float, kFmaShaderA, 1.0 - 1.0 / 1024.0);
+ISD_CONST(float, kFmaShaderB, 2.0 / 1024.0);  // fixed point 2
+ISD_STRUCT(FmaShaderPush) {
+  ivec4 steps;  // x = steps per chain (within llvmpipe's 65535 loop back-edges per invocation)
+};
+
 #ifdef __cplusplus
 }  // namespace isd::shared
 #endif

@@ -11,12 +11,13 @@
 namespace isd::app {
 
 int runFmaPeak(const Words& words) {
-  Args args(words, {"seconds", "trials", "threads"}, {"help"});
+  Args args(words, {"seconds", "trials", "threads", "device"}, {"help", "vulkan"});
   if (args.has("help")) {
-    std::puts("usage: isd fma-peak [--seconds S] [--trials N] [--threads T]\n"
+    std::puts("usage: isd fma-peak [--seconds S] [--trials N] [--threads T] [--vulkan [--device NAME]]\n"
               "  --seconds S   length of one trial (default 0.3, at most 10)\n"
               "  --trials N    trials per vector width; the median is reported (default 5, at most 101)\n"
-              "  --threads T   threads (default: one per hardware thread, at most 1024)");
+              "  --threads T   threads (default: one per hardware thread, at most 1024)\n"
+              "  --vulkan      also a compute shader of FMAs on the Vulkan device (NAME: a substring of its name)");
     return 0;
   }
   const double seconds = args.getDouble("seconds", 0.3);
@@ -25,6 +26,7 @@ int runFmaPeak(const Words& words) {
   if (trials < 1 || trials > 101) throw Error(ExitCode::kUsage, "--trials must be in 1..101");
   const int threads = args.getInt("threads", 0);
   if (threads < 0 || threads > 1024) throw Error(ExitCode::kUsage, "--threads must be in 0..1024 (0: all)");
+  if (args.has("device") && !args.has("vulkan")) throw Error(ExitCode::kUsage, "--device goes with --vulkan");
 
   const std::vector<FmaKernel> kernels = availableFmaKernels();
   const FmaKernel* best = nullptr;
@@ -37,6 +39,7 @@ int runFmaPeak(const Words& words) {
     if (peak.gflops > best_gflops) best_gflops = peak.gflops, best = &kernel;
   }
   std::printf("FMA peak: %.1f GFLOP/s (%s)\n", best_gflops, best->name.c_str());
+  if (args.has("vulkan")) printShaderFmaPeak(args.getString("device", ""), trials);
   return 0;
 }
 

@@ -17,5 +17,7 @@ int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the defaul
 int runMetrics(const Words& words);     // cmd_metrics.cpp: image error against a reference
 int runSoak(const Words& words);        // cmd_soak.cpp: many frames in one process, memory flat
 int runFmaPeak(const Words& words);     // cmd_fma_peak.cpp: the CPU's measured FMA throughput
+// `isd fma-peak --vulkan`: a compute shader's FMA rate on the device (cmd_fma_peak_vulkan.cpp).
+void printShaderFmaPeak(const std::string& device_substring, int trials);
 
 }  // namespace isd::app

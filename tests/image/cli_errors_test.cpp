@@ -102,7 +102,8 @@ TEST_F(CliErrors, BadIsdDirectionsOption) {
 }
 
 TEST_F(CliErrors, BadFmaPeakOptions) {
-  for (const char* option : {"--seconds 0", "--seconds 11", "--trials 0", "--threads -1", "--lanes 8"}) {
+  for (const char* option : {"--seconds 0", "--seconds 11", "--trials 0", "--threads -1", "--lanes 8",
+                             "--device llvmpipe"}) {
     RunResult run = runIsd(std::string("fma-peak ") + option);
     EXPECT_EQ(run.exit_code, 2) << option << ": " << run.output;
     EXPECT_NE(run.output.find(std::string(option).substr(0, std::string(option).find(' '))), std::string::npos)
@@ -111,10 +112,11 @@ TEST_F(CliErrors, BadFmaPeakOptions) {
 }
 
 TEST_F(CliErrors, FmaPeakReportsEveryWidthAndThePeak) {
-  RunResult run = runIsd("fma-peak --seconds 0.01 --trials 1");
+  RunResult run = runIsd("fma-peak --seconds 0.01 --trials 1 --vulkan");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("128-bit"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("FMA peak: "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("compute shader on "), std::string::npos) << run.output;
 }
 
 TEST_F(CliErrors, NoVulkanDeviceNamesThePackage) {
