@@ -41,7 +41,7 @@ TEST(FmaPeak, KernelsAreListedNarrowestFirstWithTheBaselineAlways) {
 }
 
 TEST(FmaPeak, MeasurementReportsAFiniteRateForTheThreadsAsked) {
-  const FmaKernel& kernel = availableFmaKernels().front();
+  const FmaKernel kernel = availableFmaKernels().front();  // a copy: the list is a temporary
   const FmaPeak peak = measureFmaPeak(kernel, 1, 0.01, 3);
   EXPECT_EQ(peak.threads, 1);
   EXPECT_EQ(peak.trials, 3);
