@@ -54,8 +54,8 @@ def throughput_lines(result):
     width_text = ", ".join(f"{name} {statistics.median(w[name] for w in result['widths']):.0f}" for name in width_names)
     lines = ["## The ISD pass's throughput against the FMA peak (interleaved rounds)", "",
              f"Measured {result['date']} on the default scene at {result['width']}x{result['height']}: "
-             f"{result['rounds']} rounds, each `isd fma-peak` (this CPU's fused multiply-adds on every hardware "
-             "thread, median of 3 trials per vector width) and then plain ISD (`--adaptive off`) at each setting "
+             f"{result['rounds']} rounds, each `isd fma-peak --vulkan` (this CPU's fused multiply-adds on every "
+             "hardware thread, median of 3 trials per vector width, then the FMA shader below) and then plain ISD (`--adaptive off`) at each setting "
              "below. Work by issue 5's model: 9.3 flops per SH basis function per direction, over the pixels that "
              "run the table (the delta pixels are one evaluation each and are left out). The ISD pass is "
              "fence-timed; the share of the peak is taken per round, and the columns are medians over the rounds "
