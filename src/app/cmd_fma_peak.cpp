@@ -38,6 +38,7 @@ int runFmaPeak(const Words& words) {
     std::fflush(stdout);
     if (peak.gflops > best_gflops) best_gflops = peak.gflops, best = &kernel;
   }
+  if (best == nullptr) throw Error(ExitCode::kInternal, "no FMA kernel measured a positive rate");
   std::printf("FMA peak: %.1f GFLOP/s (%s)\n", best_gflops, best->name.c_str());
   if (args.has("vulkan")) printShaderFmaPeak(args.getString("device", ""), trials);
   return 0;
