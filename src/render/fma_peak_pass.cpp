@@ -66,8 +66,11 @@ ShaderFmaPeak measureShaderFmaPeak(gpu::Context& context, int trials, double min
   peak.steps = 4096;
   peak.workgroups = 64;
   pass.run(peak.workgroups, peak.steps);  // warm-up: a first dispatch can be slow for reasons of its own
-  // Grow the dispatch until it is long enough to time (a real GPU needs far more than lavapipe).
-  while (pass.run(peak.workgroups, peak.steps).ms < min_ms && peak.workgroups < (1u << 22)) peak.workgroups *= 2;
+  // Grow the dispatch until it is long enough to time (a real GPU needs far more than lavapipe),
+  // within the device's workgroup count along x; a device that ends the growth early is timed at
+  // its largest dispatch.
+  const uint32_t most = std::min(1u << 22, context.properties().limits.maxComputeWorkGroupCount[0]);
+  while (pass.run(peak.workgroups, peak.steps).ms < min_ms && 2 * peak.workgroups <= most) peak.workgroups *= 2;
   const double expected = fmaShaderExpectedSum(peak.steps);
   std::vector<double> rates, times;
   for (int t = 0; t < trials; ++t) {
