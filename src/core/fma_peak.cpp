@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 namespace isd {
@@ -55,6 +56,13 @@ std::vector<FmaKernel> availableFmaKernels() {
   kernels.push_back({FmaWidth::k128, 4, "128-bit multiply-add"});
 #endif
   return kernels;
+}
+
+double fmaChainsClosedFormSum(double a, double b, int count, long steps) {
+  const double fixed_point = b / (1.0 - a), decay = std::pow(a, static_cast<double>(steps));
+  double sum = 0.0;
+  for (int i = 0; i < count; ++i) sum += fixed_point + decay * (fmaStart(i, count) - fixed_point);
+  return sum;
 }
 
 float runFmaChains(FmaWidth width, long steps) {

@@ -32,6 +32,11 @@ constexpr float kFmaB = 2.0f / 1024.0f;  // fixed point b / (1 - a) = 2
 constexpr float fmaStart(int lane, int count) { return static_cast<float>(lane) / static_cast<float>(count); }
 float runFmaChains(FmaWidth width, long steps);
 
+// The closed form of `count` such lanes after `steps`, summed, in double:
+// x_n = f + a^n (x_0 - f), f = b / (1 - a), x_0 = fmaStart(i, count). The CPU kernels and the
+// compute shader (shaders/fma_peak.comp) are both checked against it.
+double fmaChainsClosedFormSum(double a, double b, int count, long steps);
+
 // Flops one runFmaChains call does.
 inline double fmaChainFlops(const FmaKernel& kernel, long steps) {
   return 2.0 * kFmaChains * kernel.lanes * static_cast<double>(steps);

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/fma_peak.h"
 #include "gpu/buffer.h"
 #include "shaders/fma_peak_comp.spv.h"
 #include "shared.h"
@@ -52,12 +53,8 @@ FmaShaderRun FmaShaderPass::run(uint32_t workgroups, uint32_t steps) {
 }
 
 double fmaShaderExpectedSum(uint32_t steps) {
-  const double a = shared::kFmaShaderA, fixed_point = shared::kFmaShaderB / (1.0 - a);
-  const double decay = std::pow(a, static_cast<double>(steps));
-  double sum = 0.0;
-  for (int c = 0; c < shared::kFmaShaderChains; ++c)
-    sum += fixed_point + decay * (static_cast<double>(c) / shared::kFmaShaderChains - fixed_point);
-  return sum;
+  // The shader's chains start at c / kFmaShaderChains, as fmaStart(c, kFmaShaderChains).
+  return fmaChainsClosedFormSum(shared::kFmaShaderA, shared::kFmaShaderB, shared::kFmaShaderChains, steps);
 }
 
 ShaderFmaPeak measureShaderFmaPeak(gpu::Context& context, int trials, double min_ms) {

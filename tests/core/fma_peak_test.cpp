@@ -9,13 +9,8 @@
 namespace isd {
 namespace {
 
-// x_n = f + a^n (x_0 - f), f = b / (1 - a), summed over every lane of every chain, in double.
 double closedFormSum(int lanes, long steps) {
-  const double a = kFmaA, fixed_point = kFmaB / (1.0 - a), decay = std::pow(a, static_cast<double>(steps));
-  const int count = kFmaChains * lanes;
-  double sum = 0.0;
-  for (int i = 0; i < count; ++i) sum += fixed_point + decay * (fmaStart(i, count) - fixed_point);
-  return sum;
+  return fmaChainsClosedFormSum(kFmaA, kFmaB, kFmaChains * lanes, steps);
 }
 
 TEST(FmaPeak, EveryKernelRunsExactlyItsCountedSteps) {
@@ -30,6 +25,16 @@ TEST(FmaPeak, EveryKernelRunsExactlyItsCountedSteps) {
     EXPECT_GT(std::abs(closedFormSum(kernel.lanes, kSteps + 1) - got), 2e-4 * expected);
     EXPECT_GT(std::abs(closedFormSum(kernel.lanes, kSteps - 1) - got), 2e-4 * expected);
   }
+}
+
+TEST(FmaPeak, ClosedFormStartsAtTheStartsAndEndsAtTheFixedPoint) {
+  // No steps: the starts i / count sum to (count - 1) / 2; many steps: every lane at b / (1 - a) = 2.
+  EXPECT_NEAR(fmaChainsClosedFormSum(kFmaA, kFmaB, 96, 0), 47.5, 1e-6);  // the starts are floats
+  EXPECT_NEAR(fmaChainsClosedFormSum(kFmaA, kFmaB, 96, 1L << 20), 192.0, 1e-6);
+  // One step by hand: a x + b per lane.
+  double by_hand = 0.0;
+  for (int i = 0; i < 4; ++i) by_hand += double(kFmaA) * (i / 4.0) + double(kFmaB);
+  EXPECT_NEAR(fmaChainsClosedFormSum(kFmaA, kFmaB, 4, 1), by_hand, 1e-9);
 }
 
 TEST(FmaPeak, KernelsAreListedNarrowestFirstWithTheBaselineAlways) {
