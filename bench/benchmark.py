@@ -301,7 +301,9 @@ def main():
     results = []
     for env_mode in args.env_modes.split(","):
         for index, (name, scene_args, is_default) in enumerate(scenes(args.quick or args.default_only)):
-            convergence = is_default and env_mode == "sh" and not (args.quick or args.default_only)
+            # SSAA 32x32 shows whether the 16x16 reference has converged: on the default scene with
+            # E_L, and on every scene with the full envmap, where small bright lights converge slowest.
+            convergence = (is_default or env_mode == "full") and not (args.quick or args.default_only)
             results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence,
                                      with_degrees=not (args.quick or args.out_dir)))
     with atomic_open(os.path.join(OUT, "results.json")) as out:
