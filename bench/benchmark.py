@@ -27,6 +27,7 @@ import matplotlib.pyplot as plt
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from atomic_write import atomic_imsave, atomic_open, atomic_savefig  # noqa: E402  (bench/atomic_write.py)
 import extra_tables  # noqa: E402  (bench/extra_tables.py)
+import second_resolution  # noqa: E402  (bench/second_resolution.py)
 import throughput  # noqa: E402  (bench/throughput.py)
 try:
     import flip_evaluator
@@ -112,9 +113,12 @@ def pareto(rows, key):
     return front
 
 
-def run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence, with_degrees=False):
+def run_scene(index, name, scene_args, is_default, env_mode, width, height, methods, convergence, with_degrees=False,
+              tag="", images=True):
+    """Every method of `methods` on one scene against its SSAA 16x16; `tag` prefixes the files under out/bench,
+    and `images` writes the crops and ISD's error map into docs/images."""
     print(f"scene {index + 1}: {name} (--env-mode {env_mode})", flush=True)
-    prefix = f"{env_mode}{index}_"
+    prefix = f"{tag}{env_mode}{index}_"
     mode_args = ["--env-mode", env_mode]
     ref_exr, ref_png, ref_ms, text = render(prefix + REFERENCE[0], scene_args + mode_args, REFERENCE[1], REFERENCE[2],
                                             width, height)
@@ -138,12 +142,13 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
                          flip_mask=flip_mask, **m))
         if label.startswith("isd15"):
             paths[label] = re.search(r"ISD paths: (.*)", text).group(1)
-        if label == "isd15":
+        if label == "isd15" and images:
             if error_map is not None:
                 atomic_imsave(os.path.join(DOCS, "images", f"{prefix}isd_flip_error.png"), error_map, cmap="magma",
                              vmin=0, vmax=1)
     labels = [label for label, _, _ in ladder if label != CONVERGENCE[0]] + [REFERENCE[0]]
-    crops(prefix, labels, width, height)
+    if images:
+        crops(prefix, labels, width, height)
     comparable = [r for r in rows if r["method"] != CONVERGENCE[0]]
     degrees = (extra_tables.run_degrees(render, metrics, prefix, scene_args, width, height, mask_exr)
                if env_mode == "sh" and with_degrees else {})
@@ -152,7 +157,7 @@ def run_scene(index, name, scene_args, is_default, env_mode, width, height, meth
                 pareto_rmse=pareto(comparable, "rmse_linear_mask"), pareto_flip=pareto(comparable, "flip_mask"))
 
 
-def plot(results, quick):
+def plot(results, quick, name="time_vs_error"):
     """Log time against error per scene: the SSAA ladder as a curve, other methods as points."""
     columns = min(4, len(results))
     rows_count = (len(results) + columns - 1) // columns
@@ -180,7 +185,7 @@ def plot(results, quick):
         ax.set_title(f"{result['name']} ({result['env_mode']})", fontsize=9)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    atomic_savefig(fig, os.path.join(DOCS, "images", "time_vs_error" + ("_quick" if quick else "") + ".png"), dpi=80)
+    atomic_savefig(fig, os.path.join(DOCS, "images", name + ("_quick" if quick else "") + ".png"), dpi=80)
     plt.close(fig)
 
 
@@ -267,6 +272,9 @@ def main():
     parser.add_argument("--throughput-only", action="store_true",
                         help="measure only the ISD pass against the FMA peak (interleaved rounds, a few minutes), then "
                              "rewrite docs/results.md from out/bench's last full run with it")
+    parser.add_argument("--second-resolution-only", action="store_true",
+                        help="render only the tables at the second resolution (%dx%d, about half an hour), then "
+                             "rewrite docs/results.md from out/bench's last full run with them" % second_resolution.RESOLUTION)
     parser.add_argument("--hybrid-ratio-only", action="store_true",
                         help="measure only the hybrid-against-SH-only table (interleaved rounds, a few minutes), then "
                              "rewrite docs/results.md from out/bench's last full run with it")
@@ -289,6 +297,12 @@ def main():
             return 1
         run = json.load(open(last))
         measure_hybrid_ratio(run["width"], run["height"])
+        return report_from_last_run()
+    if args.second_resolution_only:
+        if not os.path.exists(os.path.join(OUT, "results.json")):
+            print(f"needs {os.path.join(OUT, 'results.json')} (run the full benchmark first)")
+            return 1
+        measure_second_resolution(args.env_modes.split(","))
         return report_from_last_run()
     width, height = (240, 180) if args.quick else tuple(int(v) for v in args.resolution.split("x"))
     if args.out_dir:
@@ -331,6 +345,7 @@ def main():
     if not (args.quick or args.out_dir or args.default_only) and os.path.isdir(SHARED):
         hybrid_ratio = measure_hybrid_ratio(width, height)
     flops = None if args.quick or args.out_dir or args.default_only else measure_throughput(width, height)
+    second = None if args.quick or args.out_dir or args.default_only else measure_second_resolution(args.env_modes.split(","))
     temporal = None if args.quick or args.out_dir else temporal_stability(16, 0.5, 320, 240)
     if temporal:
         with atomic_open(os.path.join(OUT, "temporal.json")) as out:
@@ -339,7 +354,7 @@ def main():
         print(open(os.path.join(OUT, "results.csv")).read())
         return smoke_checks(results) if args.quick else 0
     write_report(results, results[0]["device"], width, height, str(datetime.date.today()), temporal, precompute, pairs,
-                 hybrid_ratio, flops)
+                 hybrid_ratio, flops, second)
     return 0
 
 
@@ -348,6 +363,14 @@ def measure_hybrid_ratio(width, height):
     with atomic_open(os.path.join(OUT, "hybrid_ratio.json")) as out:
         json.dump(ratio, out, indent=1)
     return ratio
+
+
+def measure_second_resolution(env_modes):
+    width, height = second_resolution.RESOLUTION
+    second = second_resolution.run(run_scene, METHODS, list(scenes(False)), env_modes, width, height)
+    with atomic_open(os.path.join(OUT, "second_resolution.json")) as out:
+        json.dump(second, out, indent=1)
+    return second
 
 
 def measure_throughput(width, height):
@@ -372,7 +395,7 @@ def report_from_last_run():
     run_date = run.get("date") or str(datetime.date.fromtimestamp(os.path.getmtime(os.path.join(OUT, "results.json"))))
     write_report(run["results"], run["results"][0]["device"], run["width"], run["height"], run_date,
                  load("temporal.json"), load("precompute.json"), load("pairs.json"), load("hybrid_ratio.json"),
-                 load("throughput.json"))
+                 load("throughput.json"), load("second_resolution.json"))
     return 0
 
 
@@ -413,7 +436,7 @@ def precomputation_cold_warm(width, height):
 
 
 def write_report(results, device, width, height, run_date, temporal=None, precompute=None, pairs=None,
-                 hybrid_ratio=None, flops=None):
+                 hybrid_ratio=None, flops=None, second=None):
     lines = ["# Results: run time against error", "",
              f"Generated by `bench/benchmark.py` on {run_date} at {width}x{height}, device "
              f"**{device}** (a CPU Vulkan driver on a shared 2-core machine: absolute times are CPU times; "
@@ -456,6 +479,9 @@ def write_report(results, device, width, height, run_date, temporal=None, precom
         if result["paths"]:
             lines += ["Where ISD's error is largest (LDR-FLIP of ISD against the reference, black 0 to yellow 1):", "",
                       f"![isd error]({'images/' + result['prefix'] + 'isd_flip_error.png'})", ""]
+    if second:
+        plot(second["results"], False, f"time_vs_error_{second['width']}x{second['height']}")
+        lines += second_resolution.lines(second, CONVERGENCE[0], REFERENCE[0])
     if hybrid_ratio:
         lines += extra_tables.hybrid_ratio_lines(hybrid_ratio)
     if flops:
