@@ -367,7 +367,7 @@ def measure_hybrid_ratio(width, height):
 
 def measure_second_resolution(env_modes):
     width, height = second_resolution.RESOLUTION
-    second = second_resolution.run(run_scene, METHODS, list(scenes(False)), env_modes, width, height)
+    second = second_resolution.run(run_scene, render, METHODS, list(scenes(False)), env_modes, width, height)
     with atomic_open(os.path.join(OUT, "second_resolution.json")) as out:
         json.dump(second, out, indent=1)
     return second

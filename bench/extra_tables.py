@@ -125,7 +125,7 @@ RATIO_METHODS = [("sh", ["--method", "isd", "--env-mode", "sh"]), ("hybrid", ["-
                  ("hybrid-2x", ["--method", "isd", "--env-mode", "full", "--footprint", "2x"])]
 
 
-def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5):
+def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5, tag=""):
     """SH-only ISD, the hybrid and the 2x hybrid, one after the other, `rounds` times per scene.
 
     The machine's speed drifts by up to 2x within minutes, so a ratio of two rows rendered minutes
@@ -137,13 +137,13 @@ def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5):
         for r in range(rounds):
             print(f"hybrid against SH-only: {name}, round {r + 1}/{rounds}", flush=True)
             for label, args in RATIO_METHODS:
-                ms[label].append(render(f"ratio{index}_{label}", scene_args, args, frames, width, height)[2])
+                ms[label].append(render(f"{tag}ratio{index}_{label}", scene_args, args, frames, width, height)[2])
         rows.append(dict(scene=name, ms=ms))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, frames=frames, rows=rows)
 
 
-def hybrid_ratio_lines(ratio):
-    lines = ["## The hybrid's time against SH-only ISD (interleaved rounds)", "",
+def hybrid_ratio_lines(ratio, heading="## The hybrid's time against SH-only ISD (interleaved rounds)"):
+    lines = [heading, "",
              f"Measured {ratio['date']} at {ratio['width']}x{ratio['height']}: per scene, {ratio['rounds']} rounds of "
              "SH-only ISD (`--method isd --env-mode sh`), the hybrid (`--env-mode full`) and the 2x hybrid "
              f"(`--footprint 2x`), one after the other, {ratio['frames']} frames each; the columns are medians over "

@@ -4,18 +4,22 @@ The main tables are at the first resolution with every method; here the four ben
 rendered again at 1280x720 with the methods the targets name (the SSAA ladder, the plain lookup,
 FXAA, the cube map, adaptive ISD with the 1x and 2x footprints, and in `--env-mode full` SH-only ISD
 beside the hybrid), each against its own SSAA 16x16 reference at that size. SSAA 32x32 is rendered
-on the default scene in both modes to show the reference has converged there too. The per-scene
+on the default scene in both modes to show the reference has converged there too, and the
+hybrid's time against SH-only ISD is measured again in interleaved rounds. The per-scene
 work is bench/benchmark.py's `run_scene`, so the errors, masks and timings mean the same as above.
 """
 import datetime
+
+import extra_tables  # bench/extra_tables.py
 
 RESOLUTION = (1280, 720)
 METHOD_LABELS = ["none", "fxaa12", "cubemap", "ssaa2", "ssaa4", "ssaa8", "isd15+fxaa12", "isd15-sh", "isd15", "isd15-2x"]
 TAG = "hd_"  # image prefix under out/bench, apart from the first resolution's
 
 
-def run(run_scene, methods, scenes, env_modes, width, height):
-    """Every scene in every env mode at width x height; `run_scene` is bench/benchmark.py's."""
+def run(run_scene, render, methods, scenes, env_modes, width, height):
+    """Every scene in every env mode at width x height, then the hybrid's time against SH-only ISD in
+    interleaved rounds (issue 7's 1.5x) at that size; `run_scene` and `render` are bench/benchmark.py's."""
     chosen = [m for m in methods if m[0] in METHOD_LABELS]
     results = []
     for env_mode in env_modes:
@@ -23,7 +27,8 @@ def run(run_scene, methods, scenes, env_modes, width, height):
             print(f"{width}x{height}:", end=" ", flush=True)
             results.append(run_scene(index, name, scene_args, is_default, env_mode, width, height, chosen,
                                      convergence=is_default, tag=TAG, images=False))
-    return dict(date=str(datetime.date.today()), width=width, height=height, results=results)
+    ratio = extra_tables.run_hybrid_ratio(render, scenes, width, height, tag=TAG) if "full" in env_modes else None
+    return dict(date=str(datetime.date.today()), width=width, height=height, results=results, hybrid_ratio=ratio)
 
 
 def lines(second, convergence_label, reference_label):
@@ -50,4 +55,7 @@ def lines(second, convergence_label, reference_label):
             fronts.append(f"- {result['name']}: RMSE {', '.join(result['pareto_rmse'])}; "
                           f"FLIP {', '.join(result['pareto_flip'])}.")
         out += ["", f"Pareto fronts (time against interior-mirror error; {convergence_label} left out):", ""] + fronts + [""]
+    if second.get("hybrid_ratio"):
+        out += extra_tables.hybrid_ratio_lines(second["hybrid_ratio"], f"**The hybrid's time against SH-only ISD at "
+                                               f"{width}x{height} (interleaved rounds)**")
     return out
