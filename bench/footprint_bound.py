@@ -21,7 +21,9 @@ beyond one Gaussian (session 4), integrated the same way:
 Two more columns (session 8) split ISD's own kernel, read back from its AOVs, into its two parts:
 the Gaussian with the true centre and ISD's covariance, and the one with ISD's centre and the true
 covariance, which says which of the two estimates carries ISD's error. A last line gives the
-share of the true-moment Gaussian's squared error held by footprints above 0.1 rad (sigma_major).
+share of the true-moment Gaussian's squared error held by footprints above 0.1 rad (sigma_major),
+and another (session 14) says whether ISD's centre is off by a systematic sub-pixel shift or only
+where r bends inside the pixel.
 
 Run: build/bench-venv/bin/python bench/footprint_bound.py [--out-dir out/footprint_bound]
 (about two minutes per scene here; needs the OpenEXR module of build/bench-venv).
@@ -196,6 +198,7 @@ def bound(out, name, scene_args, env_path, index):
     box, mixture, quadratic = beyond_one_gaussian(lookup, r0, t0, b0, tangent, fine_tangent)
     images["box"], images["mixture"], images["quadratic"] = tint * box, tint * mixture, tint * quadratic
     isd_mean, isd_covariance = isd_kernel(tag + "aov/", ys, xs, r0, t0, b0)
+    centre_diagnostics(name, tangent, isd_mean)
     images["true_centre"] = tint * gaussian_integral(lookup, r0, t0, b0, isd_covariance, mean)
     images["true_covariance"] = tint * gaussian_integral(lookup, r0, t0, b0, covariance, isd_mean)
     rmse = {label: float(np.sqrt(((images[label] - images["ref"]) ** 2).mean())) for label in images if label != "ref"}
@@ -208,6 +211,25 @@ def bound(out, name, scene_args, env_path, index):
     print(f"{name}: footprints above 0.1 rad: {wide.sum()} pixels, {squared[wide].sum() / squared.sum():.0%} of the "
           f"true-moment Gaussian's squared error", file=sys.stderr, flush=True)
     return rmse
+
+
+def centre_diagnostics(name, tangent, isd_mean):
+    """ISD's centre against the mean of the 16 sub-pixel directions: its RMS, the one sub-pixel
+    shift that would explain it best, and the share of it held where r bends inside the pixel."""
+    offsets = (np.arange(4) + 0.5) / 4 - 0.5
+    design = np.stack([np.ones(16), np.tile(offsets, 4), np.repeat(offsets, 4)], 1)
+    fit = np.einsum("ij,njk->nik", np.linalg.pinv(design), tangent)
+    error = isd_mean - tangent.mean(1)
+    # A centre shifted by (a, b) pixels would be off by a dr/dx + b dr/dy in every pixel.
+    slopes = np.concatenate([np.stack([fit[:, 1, c], fit[:, 2, c]], 1) for c in (0, 1)])
+    shift = np.linalg.lstsq(slopes, np.concatenate([error[:, 0], error[:, 1]]), rcond=None)[0]
+    bend = np.sqrt(((tangent - np.einsum("ij,njk->nik", design, fit)) ** 2).sum(-1).mean(-1))
+    squared = (error ** 2).sum(-1)
+    most_bent = np.argsort(-bend)[: len(bend) // 10]
+    print(f"{name}: ISD's centre against the sub-pixel mean: RMS {np.sqrt(squared.mean()):.5f} rad, best-fitting "
+          f"sub-pixel shift ({shift[0]:+.5f}, {shift[1]:+.5f}) px; the 10 % of pixels where r bends most inside "
+          f"the pixel (off its linear fit) hold {squared[most_bent].sum() / squared.sum():.0%} of its squared error",
+          file=sys.stderr, flush=True)
 
 
 def isd_kernel(aov, ys, xs, r0, t0, b0):
