@@ -16,6 +16,7 @@
 #include "app/render_inputs.h"
 #include "core/error.h"
 #include "gpu/context.h"
+#include "io/atomic_file.h"
 #include "io/image_write.h"
 #include "render/camera_setup.h"
 #include "render/envmap_sampling.h"
@@ -236,6 +237,10 @@ int runRender(const Words& words) {
     exr_path = "out/render.exr";
     png_path = "out/render.png";
   }
+  // An output that cannot be written fails now, not after the render (minutes for SSAA 16x16).
+  if (exr_path) io::checkWritable(*exr_path);
+  if (png_path) io::checkWritable(*png_path);
+  if (auto aov = args.get("aov")) io::checkWritable(std::filesystem::path(*aov) / "sigmas.exr");
 
   auto start = std::chrono::steady_clock::now();
   RenderInputs inputs = loadRenderInputs(args);

@@ -1,6 +1,8 @@
 #include "io/atomic_file.h"
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -25,10 +27,9 @@ std::filesystem::path tempPathFor(const std::filesystem::path& path) {
   throw Error(ExitCode::kFileAccess, "cannot write '" + path.string() + "': " + why);
 }
 
-}  // namespace
-
-void writeFileAtomically(const std::filesystem::path& path,
-                         const std::function<void(const std::filesystem::path&)>& write_to) {
+// The checks both writing and checkWritable make before a file is created: a file name, its folder
+// (created), and no directory in the way.
+void prepareTarget(const std::filesystem::path& path) {
   if (path.filename().empty()) writeError(path, "the path names no file");
   std::error_code error;
   const std::filesystem::path folder = path.parent_path();
@@ -37,7 +38,34 @@ void writeFileAtomically(const std::filesystem::path& path,
     if (error) writeError(path, "cannot create folder '" + folder.string() + "': " + error.message());
   }
   if (std::filesystem::is_directory(path, error)) writeError(path, "it is a directory");
+}
 
+// A writer's message names the file it was given, the temporary one; the user named the target.
+std::string naming(std::string message, const std::filesystem::path& temp_path, const std::filesystem::path& path) {
+  const std::string temp = temp_path.string(), target = path.string();
+  for (size_t at = message.find(temp); at != std::string::npos; at = message.find(temp, at + target.size()))
+    message.replace(at, temp.size(), target);
+  return message;
+}
+
+}  // namespace
+
+void checkWritable(const std::filesystem::path& path) {
+  prepareTarget(path);
+  const std::filesystem::path temp_path = tempPathFor(path);
+  errno = 0;
+  std::ofstream probe(temp_path, std::ios::binary);
+  const int reason = probe ? 0 : (errno != 0 ? errno : EACCES);
+  probe.close();
+  std::error_code ignored;
+  std::filesystem::remove(temp_path, ignored);
+  if (reason != 0) writeError(path, "cannot create a file in its folder: " + std::string(std::strerror(reason)));
+}
+
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(const std::filesystem::path&)>& write_to) {
+  prepareTarget(path);
+  std::error_code error;
   const std::filesystem::path temp_path = tempPathFor(path);
   auto remove_temp = [&] {
     std::error_code ignored;
@@ -45,12 +73,12 @@ void writeFileAtomically(const std::filesystem::path& path,
   };
   try {
     write_to(temp_path);
-  } catch (const Error&) {
+  } catch (const Error& failure) {
     remove_temp();
-    throw;
+    throw Error(failure.code(), naming(failure.what(), temp_path, path));
   } catch (const std::exception& failure) {
     remove_temp();
-    writeError(path, failure.what());
+    writeError(path, naming(failure.what(), temp_path, path));
   }
   std::filesystem::rename(temp_path, path, error);
   if (error) {

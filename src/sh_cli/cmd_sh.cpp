@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "io/envmap_io.h"
+#include "io/atomic_file.h"
 #include "io/image_write.h"
 #include "sh/sh_projection.h"
 #include "sh_cli/coeffs_json.h"
@@ -50,6 +51,7 @@ int runProject(const Words& words) {
   const Args args(words, {"env", "lmax", "window", "rule", "threads", "out"});
   const std::string env_path = requireString(args, "env");
   const std::string out_path = requireString(args, "out");
+  io::checkWritable(out_path);
   if (!args.get("lmax")) throw Error(ExitCode::kUsage, "--lmax is required");
   const int lmax = args.getInt("lmax", 0);
   if (lmax < 0 || lmax > kMaxCommandDegree)
@@ -80,6 +82,7 @@ int runReconstruct(const Words& words) {
   const Args args(words, {"coeffs", "width", "height", "out"});
   const std::string coeffs_path = requireString(args, "coeffs");
   const std::string out_path = requireString(args, "out");
+  io::checkWritable(out_path);
   const int width = requirePositive(args, "width", kMaxImageSide);
   const int height = requirePositive(args, "height", kMaxImageSide);
   const sh::ShCoefficientsRGB coefficients = sh_cli::readCoefficientsFile(coeffs_path);
@@ -92,6 +95,7 @@ int runReconstruct(const Words& words) {
 int runDirections(const Words& words) {
   const Args args(words, {"seed", "iterations", "threads", "out"});
   const std::string out_path = requireString(args, "out");
+  io::checkWritable(out_path);
   const int seed = args.getInt("seed", static_cast<int>(sh::kShippedDirectionSeed));
   const int iterations = args.getInt("iterations", sh::kShippedPolishIterations);
   const int threads = args.getInt("threads", 2);

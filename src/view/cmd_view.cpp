@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/render_inputs.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "render/isd_table.h"
 #include "view/glfw_window.h"
 #include "view/view_controls.h"
@@ -95,6 +96,8 @@ int runView(const Words& words) {
   if (auto out = args.get("out")) options.exr_path = *out;
   if (auto png = args.get("png")) options.png_path = *png;
   if (auto window_png = args.get("window-png")) options.window_png_path = *window_png;
+  for (const char* flag : {"out", "png", "window-png"})  // the screenshots' own defaults are checked when taken
+    if (auto path = args.get(flag)) io::checkWritable(*path);
   if (auto pin = args.get("magnifier")) {
     const std::vector<std::string> xy = splitList(*pin);
     if (xy.size() != 2) throw Error(ExitCode::kUsage, "--magnifier takes x,y (pixels)");

@@ -93,6 +93,19 @@ TEST_F(CliErrors, BadFootprintOption) {
   }
 }
 
+// Checked before the scene is loaded or anything rendered: a reference render takes minutes.
+TEST_F(CliErrors, UnwritableOutputFailsBeforeRendering) {
+  writeFile(dir / "a_file", "x");
+  const std::string target = (dir / "a_file" / "out.exr").string();
+  RunResult run = runIsd("render --method ssaa --ssaa 16 --width 32 --height 24 --out " + target);
+  EXPECT_EQ(run.exit_code, 3) << run.output;
+  EXPECT_NE(run.output.find("cannot write '" + target + "'"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("scene:"), std::string::npos) << "the scene was loaded first: " << run.output;
+  RunResult png = runIsd("render --width 32 --height 24 --out " + out_exr.string() + " --png " + target);
+  EXPECT_EQ(png.exit_code, 3) << png.output;
+  EXPECT_NE(png.output.find(target), std::string::npos) << png.output;
+}
+
 TEST_F(CliErrors, BadIsdDirectionsOption) {
   for (const char* option : {"--method isd --isd-directions fibonacci", "--method none --isd-directions general"}) {
     RunResult run = runIsd(std::string("render ") + option + outputs());

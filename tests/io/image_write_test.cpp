@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include "core/tonemap.h"
+#include "io/atomic_file.h"
 #include "io/expect_error.h"
 #include "io/image_write.h"
 #include "io/temp_dir.h"
@@ -83,6 +84,41 @@ TEST(ImageWrite, ReadOnlyFolderLeavesNoPartialFile) {
   ISD_EXPECT_ERROR(isd::io::writePng(dir / "locked" / "out.png", makeGradient(4, 2), 1.0f),
                    ExitCode::kFileAccess, "out.png");
   EXPECT_TRUE(isd::test::folderEntries(dir / "locked").empty());
+}
+
+// The writers are handed a temporary file; the error must name the file the user asked for.
+TEST(ImageWrite, WriterFailureNamesTheTargetNotTheTemporaryFile) {
+  // Nobody, root included, can create a regular file at the top of /proc.
+  if (!std::filesystem::is_directory("/proc/self")) GTEST_SKIP() << "no procfs here";
+  const std::filesystem::path target = "/proc/isd_image_write_test.exr";
+  try {
+    isd::io::writeExr(target, makeGradient(4, 2));
+    ADD_FAILURE() << "writing " << target << " succeeded";
+  } catch (const isd::Error& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(error.code(), ExitCode::kFileAccess) << message;
+    EXPECT_NE(message.find("'" + target.string() + "'"), std::string::npos) << message;
+    EXPECT_EQ(message.find(".tmp-"), std::string::npos) << message;
+  }
+}
+
+TEST(CheckWritable, RefusesWhatAWriteWouldRefuseAndLeavesNoFile) {
+  TempDir dir;
+  isd::test::writeTextFile(dir / "not_a_folder", "x");
+  ISD_EXPECT_ERROR(isd::io::checkWritable(dir / "not_a_folder" / "out.exr"), ExitCode::kFileAccess,
+                   "'" + (dir / "not_a_folder" / "out.exr").string() + "'");
+  std::filesystem::create_directory(dir / "taken.exr");
+  ISD_EXPECT_ERROR(isd::io::checkWritable(dir / "taken.exr"), ExitCode::kFileAccess, "it is a directory");
+  if (std::filesystem::is_directory("/proc/self"))
+    ISD_EXPECT_ERROR(isd::io::checkWritable("/proc/isd_check_writable_test.exr"), ExitCode::kFileAccess,
+                     "cannot create a file in its folder");
+  // A writable target: its folders are made, and no file is left, not even the probe.
+  isd::io::checkWritable(dir / "new" / "out.exr");
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "new"));
+  EXPECT_TRUE(isd::test::folderEntries(dir / "new").empty());
+  auto entries = isd::test::folderEntries(dir.path());
+  std::sort(entries.begin(), entries.end());
+  EXPECT_EQ(entries, (std::vector<std::string>{"new", "not_a_folder", "taken.exr"}));
 }
 
 TEST(ImageWrite, EmptyOrInconsistentImageIsABug) {
