@@ -1,7 +1,10 @@
 """The ISD pass's throughput against this machine's FMA peak, measured side by side (issue 5).
 
-Issue 5 counts the pass's own work at about 9.3 flops per SH basis function per direction and
-asks for at least 40 % of the machine's FMA peak. A shared machine's speed drifts within minutes,
+Issue 5 models the pass's work at about 9.3 flops per SH basis function per direction (the paper's
+order of the sums) and asks for at least 40 % of the machine's FMA peak for the pass's own
+operation count. The generated shader sums in the swapped order (src/render/isd_shader_source.h),
+about half the model's flops, so both are reported: the rate by the model (the paper's order's
+work per second) and by the shader's own count (`isd render` prints both). A shared machine's speed drifts within minutes,
 so each round measures the peak (`isd fma-peak`) and then renders plain ISD on the default scene
 (`--adaptive off`: every table pixel runs every direction), and the share is taken per round.
 """
@@ -17,6 +20,7 @@ THROUGHPUT_METHODS = [("pairs L=15", ["--method", "isd", "--lmax", "15", "--adap
                       ("pairs L=30", ["--method", "isd", "--lmax", "30", "--adaptive", "off"], 3)]
 WORK = re.compile(r"ISD work .*?: (\d+) pixels x (\d+) directions x (\d+) basis functions = ([\d.]+) GFLOP in "
                   r"([\d.]+) ms: ([\d.]+) GFLOP/s")
+OWN_WORK = re.compile(r"ISD work \(the generated shader's own count, .*?\): ([\d.]+) GFLOP in [\d.]+ ms: ([\d.]+) GFLOP/s")
 
 
 def fma_peak(isd):
@@ -41,9 +45,10 @@ def run_throughput(isd, render, width, height, rounds=5):
             text = render("throughput_" + label.replace(" ", "_").replace("=", ""), [], args, frames, width, height)[3]
             found = WORK.search(text)
             pixels, directions, basis, gflop, ms, rate = found.groups()
+            own_gflop, own_rate = OWN_WORK.search(text).groups()
             measured[label].append(dict(pixels=int(pixels), directions=int(directions), basis=int(basis),
                                         gflop=float(gflop), ms=float(ms), gflops=float(rate), peak=peak,
-                                        shader_peak=shader))
+                                        own_gflop=float(own_gflop), own_gflops=float(own_rate), shader_peak=shader))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, peaks=peaks,
                 widths=widths, shader_peaks=shaders, rows=measured)
 
@@ -56,25 +61,32 @@ def throughput_lines(result):
              f"Measured {result['date']} on the default scene at {result['width']}x{result['height']}: "
              f"{result['rounds']} rounds, each `isd fma-peak --vulkan` (this CPU's fused multiply-adds on every "
              "hardware thread, median of 3 trials per vector width, then the FMA shader below) and then plain ISD (`--adaptive off`) at each setting "
-             "below. Work by issue 5's model: 9.3 flops per SH basis function per direction, over the pixels that "
-             "run the table (the delta pixels are one evaluation each and are left out). The ISD pass is "
+             "below. Work over the pixels that run the table (the delta pixels are one evaluation each and are "
+             "left out), counted two ways: by issue 5's model, 9.3 flops per SH basis function per direction (the "
+             "paper's order of the sums), and by the generated shader's own operations (the sums swapped: "
+             "docs/method.md \"ISD\"; a multiply, add or subtract one flop, an FMA two). The ISD pass is "
              "fence-timed; the share of the peak is taken per round, and the columns are medians over the rounds "
              f"(range in brackets). FMA peak, median over the rounds: {statistics.median(peaks):.0f} GFLOP/s "
              f"({width_text} GFLOP/s by vector width; llvmpipe here compiles for 256-bit vectors). Issue 5 asks "
-             "for at least 40 %. The last column divides by what a compute shader of nothing but independent FMA "
+             "for at least 40 % for the pass's own operation count. The last column divides the own count's rate by "
+             "what a compute shader of nothing but independent FMA "
              "chains reaches on the same device in the same round (`isd fma-peak --vulkan`, shaders/fma_peak.comp): "
              f"{statistics.median(result['shader_peaks']):.0f} GFLOP/s, "
              f"{statistics.median(100 * s / p for s, p in zip(result['shader_peaks'], peaks)):.0f} % of the CPU's "
              "peak, the driver's own ceiling for arithmetic.", "",
-             "| plain ISD | directions | GFLOP per frame | ISD pass ms | GFLOP/s | % of the FMA peak | % of the FMA shader |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+             "| plain ISD | directions | ISD pass ms | model: GFLOP per frame | model: GFLOP/s | model: % of the FMA peak | "
+             "own: GFLOP per frame | own: GFLOP/s | own: % of the FMA peak | own: % of the FMA shader |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+
+    def share(values):
+        return f"{statistics.median(values):.1f} ({min(values):.1f}-{max(values):.1f})"
+
     for label, runs in result["rows"].items():
-        shares = [100 * run["gflops"] / run["peak"] for run in runs]
         ms = [run["ms"] for run in runs]
-        rates = [run["gflops"] for run in runs]
-        lines.append(f"| {label} | {runs[0]['directions']} | {runs[0]['gflop']:.2f} | "
-                     f"{statistics.median(ms):.1f} ({min(ms):.0f}-{max(ms):.0f}) | "
-                     f"{statistics.median(rates):.1f} | {statistics.median(shares):.1f} "
-                     f"({min(shares):.1f}-{max(shares):.1f}) | "
-                     f"{statistics.median(100 * run['gflops'] / run['shader_peak'] for run in runs):.0f} |")
+        lines.append(f"| {label} | {runs[0]['directions']} | {statistics.median(ms):.1f} ({min(ms):.0f}-{max(ms):.0f}) | "
+                     f"{runs[0]['gflop']:.2f} | {statistics.median(run['gflops'] for run in runs):.1f} | "
+                     f"{share([100 * run['gflops'] / run['peak'] for run in runs])} | "
+                     f"{runs[0]['own_gflop']:.2f} | {statistics.median(run['own_gflops'] for run in runs):.1f} | "
+                     f"{share([100 * run['own_gflops'] / run['peak'] for run in runs])} | "
+                     f"{statistics.median(100 * run['own_gflops'] / run['shader_peak'] for run in runs):.0f} |")
     return lines + [""]

@@ -45,8 +45,9 @@ vec4 groupWeights(Cells cells, int offset) {
          cells.w01 * texelFetch(weights, cells.c01 + offset) + cells.w11 * texelFetch(weights, cells.c11 + offset);
 }
 
-// Supplies envBands(s) (bands[l] = E_l(s)), weightedBands(cells, m, D) = sum_l weight(l, m)
-// bands[l] and bandTotal() = sum_l bands[l]: the generic file, or a generated one with literals.
+// Supplies envBands(s) (bands[l] = E_l(s)) and bandTotal() = sum_l bands[l], and either
+// weightedBands(cells, offset) = sum_l weight(l, m) bands[l] (the generic file) or the rotated
+// kernel's SH accumulation (the generated one, with literals: ISD_KERNEL_SH).
 #include "isd_env_bands.glsl"
 
 vec3 envAt(vec3 world_direction) {
@@ -54,10 +55,32 @@ vec3 envAt(vec3 world_direction) {
   return bandTotal();
 }
 
-vec3 directionTerm(int m, int direction_count, mat3 frame, Cells cells) {
-  envBands(toShFrame(frame * texelFetch(directions, m).xyz));
-  return weightedBands(cells, m * kBandGroups);
+// Lobe m of the pixel's kernel: the shared direction d_m in the kernel frame, in the SH frame.
+vec3 lobe(mat3 frame, int m) { return toShFrame(frame * texelFetch(directions, m).xyz); }
+
+#ifdef ISD_KERNEL_SH
+// sum_l sum_k e_l^k K_l^k with K = sum_m w^m y(R d_m) (src/render/isd_shader_source.cpp): the same
+// integral with the sums over lobes and over the envmap's coefficients swapped, so that the RGB
+// multiply-adds run once per pixel instead of once per lobe. Lobes two at a time.
+vec3 tableIntegral(mat3 frame, Cells cells, int direction_count) {
+  clearKernel();
+  int m = 0;
+  for (; m + 1 < direction_count; m += 2)
+    accumulateKernel2(cells, lobe(frame, m), m * kBandGroups, lobe(frame, m + 1), (m + 1) * kBandGroups);
+  if (m < direction_count) accumulateKernel1(cells, lobe(frame, m), m * kBandGroups);
+  return kernelDotEnv();
 }
+#else
+// The paper's order: each lobe's band sums E_l(R d_m), weighted by pi_l lambda_l^m.
+vec3 tableIntegral(mat3 frame, Cells cells, int direction_count) {
+  vec3 sum = vec3(0.0);
+  for (int m = 0; m < direction_count; ++m) {
+    envBands(lobe(frame, m));
+    sum += weightedBands(cells, m * kBandGroups);
+  }
+  return sum;
+}
+#endif
 
 // r rotated by the azimuthal-equidistant tangent offset (a, b) of the kernel frame.
 vec3 tangentOffset(vec3 r, vec3 t, vec3 b, float a_offset, float b_offset) {
@@ -117,7 +140,5 @@ void main() {
   vec3 t = major.xyz;
   mat3 frame = mat3(t, cross(r, t), r);
   Cells cells = Cells(cell00, cell10, cell01, cell11, w00, w10, w01, w11);
-  vec3 sum = vec3(0.0);
-  for (int m = 0; m < direction_count; ++m) sum += directionTerm(m, direction_count, frame, cells);
-  imageStore(out_color, pixel, vec4(albedo * sum, 1.0));
+  imageStore(out_color, pixel, vec4(albedo * tableIntegral(frame, cells, direction_count), 1.0));
 }

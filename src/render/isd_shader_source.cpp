@@ -27,6 +27,163 @@ std::string vec3Literal(const std::array<double, 3>& v) {
   return "vec3(" + literal(v[0]) + ", " + literal(v[1]) + ", " + literal(v[2]) + ")";
 }
 
+// Column m of Q_l^m = Pbar_l^m / sin^m (background §3.3), with sqrt(2) folded into the seed for
+// m > 0; each column needs only its last two values live. The column runs scaled,
+// q~_l = s_l Q_l^m with s_l = s_{l-2} / (a_l b_l) (s_m = s_{m+1} = 1), which turns the
+// recurrence Q_l = a_l (z Q_{l-1} - b_l Q_{l-2}) into q~_l = (alpha_l z) q~_{l-1} - q~_{l-2},
+// alpha_l = a_l s_l / s_{l-1}: one multiply and one FMA a step instead of three operations. The
+// 1/s_l goes into the envmap's literals (s_l stays within 0.88-1.8 up to L = 30).
+struct Column {
+  double seed = 0;
+  std::vector<double> scale, alpha;  // s_l and alpha_l, l = 0..lmax (used from l = m + 2)
+};
+
+std::vector<Column> recurrenceColumns(int lmax) {
+  std::vector<Column> columns(lmax + 1);
+  double seed = 1.0 / std::sqrt(4.0 * M_PI);
+  for (int m = 0; m <= lmax; ++m) {
+    if (m > 0) seed *= std::sqrt((2.0 * m + 1.0) / (2.0 * m));
+    Column& column = columns[m];
+    column.seed = m == 0 ? seed : seed * std::sqrt(2.0);
+    column.scale.assign(lmax + 1, 1.0);
+    column.alpha.assign(lmax + 1, 0.0);
+    for (int l = m + 2; l <= lmax; ++l) {
+      const double ll = double(l) * l, mm = double(m) * m, l1 = double(l - 1) * (l - 1);
+      const double a = std::sqrt((4.0 * ll - 1.0) / (ll - mm));
+      const double b = std::sqrt((l1 - mm) / (4.0 * l1 - 1.0));
+      column.scale[l] = column.scale[l - 2] / (a * b);
+      column.alpha[l] = a * column.scale[l] / column.scale[l - 1];
+    }
+  }
+  return columns;
+}
+
+// Advances column m's q~ (named q, previous qp, direction's z) from l - 1 to l.
+void emitStep(std::ostringstream& glsl, const Column& column, int m, int l, const std::string& q,
+              const std::string& qp, const std::string& z) {
+  if (l == m + 1)
+    glsl << "    " << qp << " = " << q << "; " << q << " = " << literal(std::sqrt(2.0 * m + 3.0)) << " * " << z << " * "
+         << qp << ";\n";
+  else if (l >= m + 2)
+    glsl << "    { float q_next = fma(" << literal(column.alpha[l]) << " * " << z << ", " << q << ", -" << qp << "); " << qp
+         << " = " << q << "; " << q << " = q_next; }\n";
+}
+
+// C_m + i S_m = (x + i y)^m, named c<m><suffix> and s<m><suffix>.
+void emitPowers(std::ostringstream& glsl, int lmax, const std::string& x, const std::string& y, const std::string& suffix) {
+  glsl << "  float c0" << suffix << " = 1.0, s0" << suffix << " = 0.0;\n";
+  for (int m = 1; m <= lmax; ++m) {
+    const std::string c = "c" + std::to_string(m - 1) + suffix, s = "s" + std::to_string(m - 1) + suffix;
+    glsl << "  float c" << m << suffix << " = " << x << " * " << c << " - " << y << " * " << s << ", s" << m << suffix
+         << " = " << x << " * " << s << " + " << y << " * " << c << ";\n";
+  }
+}
+
+// envBands(s): bands[l] = E_l(s), each pair of orders accumulated as (q~ C_m) e'_l^m +
+// (q~ S_m) e'_l^-m: eight operations, not nine. Used where E_L is needed at a point (the delta and
+// cubature paths).
+void emitEnvBands(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, const std::vector<Column>& columns) {
+  const int lmax = env.lmax;
+  glsl << "vec3 bands[kLmax + 1];\n"
+       << "void envBands(vec3 s) {\n"
+       << "  float x = s.x, y = s.y, z = s.z;\n";
+  emitPowers(glsl, lmax, "x", "y", "");
+  for (int l = 0; l <= lmax; ++l) glsl << "  bands[" << l << "] = vec3(0.0);\n";
+  for (int m = 0; m <= lmax; ++m) {
+    const Column& column = columns[m];
+    glsl << "  {\n    float q_prev = 0.0, q = " << literal(column.seed) << ";\n";
+    for (int l = m; l <= lmax; ++l) {
+      emitStep(glsl, column, m, l, "q", "q_prev", "z");
+      const int centre = l * (l + 1);
+      auto over_scale = [&](const std::array<double, 3>& e) {  // e / s_l, for the scaled q~_l
+        return vec3Literal({e[0] / column.scale[l], e[1] / column.scale[l], e[2] / column.scale[l]});
+      };
+      if (m == 0)
+        glsl << "    bands[" << l << "] = fma(vec3(q), " << over_scale(env.rgb[centre]) << ", bands[" << l << "]);\n";
+      else
+        glsl << "    bands[" << l << "] = fma(vec3(q * c" << m << "), " << over_scale(env.rgb[centre + m])
+             << ", fma(vec3(q * s" << m << "), " << over_scale(env.rgb[centre - m]) << ", bands[" << l << "]));\n";
+    }
+    glsl << "  }\n";
+  }
+  glsl << "}\n";
+  glsl << "vec3 bandTotal() {\n  return bands[0]";
+  for (int l = 1; l <= lmax; ++l) glsl << " + bands[" << l << "]";
+  glsl << ";\n}\n";
+}
+
+// accumulateKernel<N>(cells, s0_, offset0, ...): the weighted basis functions of N lobes added to
+// kernel_sh, K_l^k += w_l^m q~_l (C_k or S_k) (the 1/s_l waits for kernelDotEnv). N lobes a call
+// so that each accumulator is read and written once for N multiply-adds (N = 2 measured fastest:
+// docs/method.md).
+void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<Column>& columns, int lobes) {
+  const char* lanes = "xyzw";
+  glsl << "void accumulateKernel" << lobes << "(Cells cells";
+  for (int d = 0; d < lobes; ++d) glsl << ", vec3 s" << d << "_, int offset" << d;
+  glsl << ") {\n";
+  for (int d = 0; d < lobes; ++d) {
+    const std::string n = std::to_string(d), suffix = "_" + n;
+    glsl << "  float x" << n << " = s" << n << "_.x, y" << n << " = s" << n << "_.y, z" << n << " = s" << n << "_.z;\n";
+    for (int g = 0; 4 * g <= lmax; ++g)
+      glsl << "  vec4 w" << g << suffix << " = groupWeights(cells, offset" << n << " + " << g << ");\n";
+    emitPowers(glsl, lmax, "x" + n, "y" + n, suffix);
+  }
+  for (int m = 0; m <= lmax; ++m) {
+    glsl << "  {\n";
+    for (int d = 0; d < lobes; ++d) glsl << "    float qp" << d << " = 0.0, q" << d << " = " << literal(columns[m].seed) << ";\n";
+    for (int l = m; l <= lmax; ++l) {
+      for (int d = 0; d < lobes; ++d) {
+        const std::string n = std::to_string(d);
+        emitStep(glsl, columns[m], m, l, "q" + n, "qp" + n, "z" + n);
+      }
+      const int centre = l * (l + 1);
+      std::string cosine = "kernel_sh[" + std::to_string(centre + m) + "]";
+      std::string sine = "kernel_sh[" + std::to_string(centre - m) + "]";
+      glsl << "    {";
+      for (int d = 0; d < lobes; ++d) {
+        const std::string n = std::to_string(d), weight = "w" + std::to_string(l / 4) + "_" + n + "." + lanes[l % 4];
+        if (m == 0) {
+          cosine = "fma(" + weight + ", q" + n + ", " + cosine + ")";
+        } else {
+          glsl << " float wq" << n << " = " << weight << " * q" << n << ";";
+          cosine = "fma(wq" + n + ", c" + std::to_string(m) + "_" + n + ", " + cosine + ")";
+          sine = "fma(wq" + n + ", s" + std::to_string(m) + "_" + n + ", " + sine + ")";
+        }
+      }
+      glsl << "\n      kernel_sh[" << centre + m << "] = " << cosine << ";\n";
+      if (m > 0) glsl << "      kernel_sh[" << centre - m << "] = " << sine << ";\n";
+      glsl << "    }\n";
+    }
+    glsl << "  }\n";
+  }
+  glsl << "}\n";
+}
+
+// The table integral with its two sums swapped (linearity, after Funk-Hecke per lobe):
+//   I = sum_l sum_m w_l^m E_l(R d_m) = sum_l sum_k e_l^k K_l^k,   K_l^k = sum_m w_l^m y_l^k(R d_m),
+// K being the pixel's rotated kernel in SH, assembled from its rotated zonal lobes. A lobe then
+// costs its basis functions and one weighted multiply-add each; the RGB multiply-adds with the
+// envmap's coefficients happen once per pixel (kernelDotEnv) instead of once per lobe.
+void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, const std::vector<Column>& columns) {
+  const int lmax = env.lmax;
+  glsl << "#define ISD_KERNEL_SH 1\n"
+       << "float kernel_sh[(kLmax + 1) * (kLmax + 1)];\n"
+       << "void clearKernel() {\n";
+  for (int i = 0; i < (lmax + 1) * (lmax + 1); ++i) glsl << "  kernel_sh[" << i << "] = 0.0;\n";
+  glsl << "}\n";
+  emitAccumulateKernel(glsl, lmax, columns, 1);
+  emitAccumulateKernel(glsl, lmax, columns, 2);
+  glsl << "vec3 kernelDotEnv() {\n  vec3 sum = vec3(0.0);\n";
+  for (int l = 0; l <= lmax; ++l)
+    for (int k = -l; k <= l; ++k) {
+      const double scale = columns[std::abs(k)].scale[l];
+      const auto& e = env.rgb[l * (l + 1) + k];
+      glsl << "  sum = fma(vec3(kernel_sh[" << l * (l + 1) + k << "]), "
+           << vec3Literal({e[0] / scale, e[1] / scale, e[2] / scale}) << ", sum);\n";
+    }
+  glsl << "  return sum;\n}\n";
+}
+
 }  // namespace
 
 uint64_t fnv1a64(const std::string& bytes) {
@@ -39,70 +196,47 @@ uint64_t fnv1a64(const std::string& bytes) {
 }
 
 std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env) {
-  const int lmax = env.lmax;
+  const std::vector<Column> columns = recurrenceColumns(env.lmax);
   std::ostringstream glsl;
-  glsl << "// Generated by src/render/isd_shader_source.cpp for lmax " << lmax << ": do not edit.\n"
-       << "#ifndef ISD_ENV_BANDS_GLSL\n#define ISD_ENV_BANDS_GLSL\n"
-       << "vec3 bands[kLmax + 1];\n"
-       << "void envBands(vec3 s) {\n"
-       << "  float x = s.x, y = s.y, z = s.z;\n"
-       << "  float c0 = 1.0, s0 = 0.0;\n";
-  // C_m + i S_m = (x + i y)^m.
-  for (int m = 1; m <= lmax; ++m)
-    glsl << "  float c" << m << " = x * c" << m - 1 << " - y * s" << m - 1 << ", s" << m << " = x * s" << m - 1
-         << " + y * c" << m - 1 << ";\n";
-  for (int l = 0; l <= lmax; ++l) glsl << "  bands[" << l << "] = vec3(0.0);\n";
-
-  // Column m of Q_l^m = Pbar_l^m / sin^m (background §3.3), with sqrt(2) folded into the seed for
-  // m > 0; each column needs only its last two values live. The column runs scaled,
-  // q~_l = s_l Q_l^m with s_l = s_{l-2} / (a_l b_l) (s_m = s_{m+1} = 1), which turns the
-  // recurrence Q_l = a_l (z Q_{l-1} - b_l Q_{l-2}) into q~_l = (alpha_l z) q~_{l-1} - q~_{l-2},
-  // alpha_l = a_l s_l / s_{l-1}: one multiply and one FMA a step instead of three operations. The
-  // 1/s_l goes into the coefficient literals (s_l stays within 0.88-1.8 up to L = 30), and each
-  // pair of orders accumulates as (q~ C_m) e'_l^m + (q~ S_m) e'_l^-m: eight operations, not nine.
-  double seed = 1.0 / std::sqrt(4.0 * M_PI);
-  for (int m = 0; m <= lmax; ++m) {
-    if (m > 0) seed *= std::sqrt((2.0 * m + 1.0) / (2.0 * m));
-    const double scaled_seed = m == 0 ? seed : seed * std::sqrt(2.0);
-    glsl << "  {\n    float q_prev = 0.0, q = " << literal(scaled_seed) << ";\n";
-    std::vector<double> scale(lmax + 1, 1.0);
-    for (int l = m; l <= lmax; ++l) {
-      if (l == m + 1) {
-        glsl << "    q_prev = q; q = " << literal(std::sqrt(2.0 * m + 3.0)) << " * z * q_prev;\n";
-      } else if (l >= m + 2) {
-        const double ll = double(l) * l, mm = double(m) * m, l1 = double(l - 1) * (l - 1);
-        const double a = std::sqrt((4.0 * ll - 1.0) / (ll - mm));
-        const double b = std::sqrt((l1 - mm) / (4.0 * l1 - 1.0));
-        scale[l] = scale[l - 2] / (a * b);
-        const double alpha = a * scale[l] / scale[l - 1];
-        glsl << "    { float q_next = fma(" << literal(alpha) << " * z, q, -q_prev); q_prev = q; q = q_next; }\n";
-      }
-      const int centre = l * (l + 1);
-      auto over_scale = [&](const std::array<double, 3>& e) {  // e / s_l, for the scaled q~_l
-        return vec3Literal({e[0] / scale[l], e[1] / scale[l], e[2] / scale[l]});
-      };
-      if (m == 0)
-        glsl << "    bands[" << l << "] = fma(vec3(q), " << over_scale(env.rgb[centre]) << ", bands[" << l << "]);\n";
-      else
-        glsl << "    bands[" << l << "] = fma(vec3(q * c" << m << "), " << over_scale(env.rgb[centre + m]) << ", fma(vec3(q * s"
-             << m << "), " << over_scale(env.rgb[centre - m]) << ", bands[" << l << "]));\n";
-    }
-    glsl << "  }\n";
-  }
-  glsl << "}\n";
-  // Constant band indices keep bands[] in registers (a loop here would index it dynamically).
-  glsl << "vec3 weightedBands(Cells cells, int offset) {\n  vec3 sum = vec3(0.0);\n";
-  const char* lanes = "xyzw";
-  for (int g = 0; 4 * g <= lmax; ++g) {
-    glsl << "  { vec4 w = groupWeights(cells, offset + " << g << ");";
-    for (int c = 0; c < 4 && 4 * g + c <= lmax; ++c) glsl << " sum += w." << lanes[c] << " * bands[" << 4 * g + c << "];";
-    glsl << " }\n";
-  }
-  glsl << "  return sum;\n}\n";
-  glsl << "vec3 bandTotal() {\n  return bands[0]";
-  for (int l = 1; l <= lmax; ++l) glsl << " + bands[" << l << "]";
-  glsl << ";\n}\n#endif\n";
+  glsl << "// Generated by src/render/isd_shader_source.cpp for lmax " << env.lmax << ": do not edit.\n"
+       << "#ifndef ISD_ENV_BANDS_GLSL\n#define ISD_ENV_BANDS_GLSL\n";
+  emitEnvBands(glsl, env, columns);
+  emitKernelSh(glsl, env, columns);
+  glsl << "#endif\n";
   return glsl.str();
+}
+
+namespace {
+
+// The text of `function` (from its signature to the closing brace at column 0).
+std::string functionBody(const std::string& glsl, const std::string& signature) {
+  const size_t begin = glsl.find(signature);
+  if (begin == std::string::npos) throw Error(ExitCode::kInternal, "generated ISD source lacks " + signature);
+  return glsl.substr(begin, glsl.find("\n}\n", begin) - begin);
+}
+
+int64_t occurrences(const std::string& text, const std::string& token) {
+  int64_t count = 0;
+  for (size_t at = text.find(token); at != std::string::npos; at = text.find(token, at + token.size())) ++count;
+  return count;
+}
+
+}  // namespace
+
+GeneratedShaderWork generatedShaderWork(int lmax) {
+  const std::string glsl = generateEnvBandsGlsl(sh::ShCoefficientsRGB(lmax, sh::Window::kNone));
+  const std::string lobe = functionBody(glsl, "void accumulateKernel1("), dot = functionBody(glsl, "vec3 kernelDotEnv(");
+  // shaders/isd.comp around them: lobe() rotates d_m by the frame (a mat3 times a vec3: 9
+  // multiplies, 6 adds); groupWeights blends four cells' vec4 (4 x 4 multiplies, 3 x 4 adds).
+  constexpr int64_t kRotation = 15, kGroupWeights = 28;
+  GeneratedShaderWork work;
+  work.flops_per_lobe = kRotation + kGroupWeights * occurrences(lobe, "groupWeights(") + 2 * occurrences(lobe, "fma(") +
+                        occurrences(lobe, " * ") + occurrences(lobe, " - ") + occurrences(lobe, " + ") -
+                        occurrences(lobe, "offset0 + ");  // the table groups' integer offsets
+  work.flops_per_pixel = 6 * occurrences(dot, "fma(vec3(");  // RGB
+  if (occurrences(dot, "fma(") != occurrences(dot, "fma(vec3(") || occurrences(lobe, "vec3(") != 0)
+    throw Error(ExitCode::kInternal, "the generated ISD source no longer has the shape generatedShaderWork counts");
+  return work;
 }
 
 GeneratedShader generatedIsdShader(const sh::ShCoefficientsRGB& env, const std::filesystem::path& cache_dir) {

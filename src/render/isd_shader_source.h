@@ -23,9 +23,22 @@ namespace isd::render {
 
 constexpr int kMaxGeneratedDegree = 30;
 
-// GLSL defining `vec3 bands[kLmax + 1]` and `void envBands(vec3 s)` for these coefficients,
-// unrolled; the same math as shaders/include/generic/isd_env_bands.glsl.
+// GLSL defining `vec3 bands[kLmax + 1]`, `void envBands(vec3 s)` and `bandTotal()` for these
+// coefficients, unrolled (the same math as shaders/include/generic/isd_env_bands.glsl), and the
+// table integral in the swapped order (ISD_KERNEL_SH: clearKernel, accumulateKernel1/2,
+// kernelDotEnv; shaders/isd.comp says how they are used).
 std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env);
+
+// The generated table integral's own operation count (flops: a multiply, an add or a subtract
+// is one, an FMA two), counted in the generated text for degree `lmax`: per lobe (its rotation,
+// table weights, basis functions and accumulation) and once per pixel (the dot product with the
+// envmap). Issue 5 rates the pass by this count; its model of the paper's order is 9.3 flops per
+// basis function per lobe.
+struct GeneratedShaderWork {
+  int64_t flops_per_lobe = 0;
+  int64_t flops_per_pixel = 0;
+};
+GeneratedShaderWork generatedShaderWork(int lmax);
 
 struct GeneratedShader {
   std::vector<uint32_t> spirv;
