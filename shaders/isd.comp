@@ -13,6 +13,9 @@
 
 layout(constant_id = 0) const int kLmax = 15;
 layout(constant_id = 1) const int kIsdMode = kIsdModePlain;
+// The table's directions are the centre lobe and mirror pairs 2j-1, 2j with equal weights
+// (docs/math.md §3.1; isd_pass.cpp checks the table before it says so).
+layout(constant_id = 2) const bool kMirrorPairs = false;
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
 layout(std140, set = 0, binding = kBindingIsdParams) uniform Params { IsdParams p; };
@@ -64,6 +67,12 @@ vec3 lobe(mat3 frame, int m) { return toShFrame(frame * texelFetch(directions, m
 // multiply-adds run once per pixel instead of once per lobe. Lobes two at a time.
 vec3 tableIntegral(mat3 frame, Cells cells, int direction_count) {
   clearKernel();
+  if (kMirrorPairs) {  // one set of table weights serves both lobes of a pair
+    accumulateKernel1(cells, lobe(frame, 0), 0);
+    for (int m = 1; m + 1 < direction_count; m += 2)
+      accumulatePair(cells, lobe(frame, m), lobe(frame, m + 1), m * kBandGroups);
+    return kernelDotEnv();
+  }
   int m = 0;
   for (; m + 1 < direction_count; m += 2)
     accumulateKernel2(cells, lobe(frame, m), m * kBandGroups, lobe(frame, m + 1), (m + 1) * kBandGroups);

@@ -160,11 +160,13 @@ void printIsdWork(const render::IsdSetup& isd, const render::FrameTimings& timin
   // model's flops; the generic one runs the paper's order, which the model describes.
   if (isd.variant != render::IsdVariant::kGenerated) return;
   const render::GeneratedShaderWork work = render::generatedShaderWork(isd.table.lmax);
-  const double own = pixels * (directions * double(work.flops_per_lobe) + double(work.flops_per_pixel)) * 1e-9;
-  std::printf("ISD work (the generated shader's own count, %lld flops per direction + %lld per pixel): %.2f GFLOP "
-              "in %.1f ms: %.1f GFLOP/s\n",
-              static_cast<long long>(work.flops_per_lobe), static_cast<long long>(work.flops_per_pixel), own,
-              timings.isd_ms, timings.isd_ms > 0.0 ? own / (timings.isd_ms * 1e-3) : 0.0);
+  const bool pairs = render::hasMirrorPairs(isd.table);
+  const int64_t per_pixel = work.flopsPerPixel(static_cast<int>(directions), pairs);
+  const double own = pixels * double(per_pixel) * 1e-9;
+  std::printf("ISD work (the generated shader's own count, %lld flops per table pixel%s): %.2f GFLOP in %.1f ms: "
+              "%.1f GFLOP/s\n",
+              static_cast<long long>(per_pixel), pairs ? ", mirror pairs" : "", own, timings.isd_ms,
+              timings.isd_ms > 0.0 ? own / (timings.isd_ms * 1e-3) : 0.0);
 }
 
 }  // namespace

@@ -21,6 +21,19 @@ std::vector<float> groupWeightsByFour(const IsdTableData& table) {
   return grouped;
 }
 
+bool hasMirrorPairs(const IsdTableData& table) {
+  const int directions = static_cast<int>(table.directions.size());
+  if (directions % 2 == 0 || table.directions[0] != glm::vec4(0, 0, 1, 0)) return false;
+  for (int m = 1; m + 1 < directions; m += 2) {
+    const glm::vec4 d = table.directions[m], mirror = table.directions[m + 1];
+    if (mirror.x != -d.x || mirror.y != -d.y || mirror.z != d.z) return false;
+  }
+  for (size_t row = 0; row < table.weights.size(); row += directions)  // one cell's band: its D weights
+    for (int m = 1; m + 1 < directions; m += 2)
+      if (table.weights[row + m] != table.weights[row + m + 1]) return false;
+  return true;
+}
+
 IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                  const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env,
                  IsdVariant variant, const std::filesystem::path& shader_cache_dir, const PixelLists& lists,
@@ -71,9 +84,10 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
       computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingIsdLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  const int32_t constants[2] = {table.lmax, mode};
-  const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}};
-  VkSpecializationInfo specialization{2, entries, sizeof(constants), constants};
+  const int32_t constants[3] = {table.lmax, mode, hasMirrorPairs(table) ? VK_TRUE : VK_FALSE};
+  const VkSpecializationMapEntry entries[3] = {
+      {0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}, {2, 2 * sizeof(int32_t), sizeof(VkBool32)}};
+  VkSpecializationInfo specialization{3, entries, sizeof(constants), constants};
   if (variant == IsdVariant::kGenerated && table.lmax > kMaxGeneratedDegree)
     throw Error(ExitCode::kUsage, "the generated ISD shader goes up to L = " + std::to_string(kMaxGeneratedDegree) +
                                       " (lavapipe's compile time explodes beyond); use the generic variant");

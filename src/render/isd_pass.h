@@ -37,6 +37,11 @@ struct IsdTableData {
 // with zeros for l > L (documented at shared::IsdParams).
 std::vector<float> groupWeightsByFour(const IsdTableData& table);
 
+// Whether the table's directions are the centre lobe +z and mirror pairs 2j-1, 2j
+// ({d, (-d.x, -d.y, d.z)}, docs/math.md §3.1) with equal weights in every cell and band, exactly:
+// then the generated shader reads one set of weights per pair.
+bool hasMirrorPairs(const IsdTableData& table);
+
 enum class IsdVariant { kGenerated, kGeneric };
 
 struct IsdPathCounts {

@@ -164,6 +164,42 @@ void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<
 // K being the pixel's rotated kernel in SH, assembled from its rotated zonal lobes. A lobe then
 // costs its basis functions and one weighted multiply-add each; the RGB multiply-adds with the
 // envmap's coefficients happen once per pixel (kernelDotEnv) instead of once per lobe.
+// accumulatePair(cells, s0_, s1_, offset): a mirror pair of lobes (docs/math.md §3.1), whose
+// weights are equal: K_l^k += w_l^m (q~_l C_k + q~'_l C'_k) (and S), one set of table weights for
+// the two lobes.
+void emitAccumulatePair(std::ostringstream& glsl, int lmax, const std::vector<Column>& columns) {
+  const char* lanes = "xyzw";
+  glsl << "void accumulatePair(Cells cells, vec3 s0_, vec3 s1_, int offset) {\n";
+  for (int g = 0; 4 * g <= lmax; ++g) glsl << "  vec4 w" << g << " = groupWeights(cells, offset + " << g << ");\n";
+  for (int d = 0; d < 2; ++d) {
+    const std::string n = std::to_string(d);
+    glsl << "  float x" << n << " = s" << n << "_.x, y" << n << " = s" << n << "_.y, z" << n << " = s" << n << "_.z;\n";
+    emitPowers(glsl, lmax, "x" + n, "y" + n, "_" + n);
+  }
+  for (int m = 0; m <= lmax; ++m) {
+    glsl << "  {\n";
+    for (int d = 0; d < 2; ++d) glsl << "    float qp" << d << " = 0.0, q" << d << " = " << literal(columns[m].seed) << ";\n";
+    for (int l = m; l <= lmax; ++l) {
+      for (int d = 0; d < 2; ++d) {
+        const std::string n = std::to_string(d);
+        emitStep(glsl, columns[m], m, l, "q" + n, "qp" + n, "z" + n);
+      }
+      const int centre = l * (l + 1);
+      const std::string weight = "w" + std::to_string(l / 4) + "." + lanes[l % 4], k = std::to_string(m);
+      if (m == 0) {
+        glsl << "    kernel_sh[" << centre << "] = fma(" << weight << ", q0 + q1, kernel_sh[" << centre << "]);\n";
+      } else {
+        glsl << "    kernel_sh[" << centre + m << "] = fma(" << weight << ", fma(q1, c" << k << "_1, q0 * c" << k
+             << "_0), kernel_sh[" << centre + m << "]);\n";
+        glsl << "    kernel_sh[" << centre - m << "] = fma(" << weight << ", fma(q1, s" << k << "_1, q0 * s" << k
+             << "_0), kernel_sh[" << centre - m << "]);\n";
+      }
+    }
+    glsl << "  }\n";
+  }
+  glsl << "}\n";
+}
+
 void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, const std::vector<Column>& columns) {
   const int lmax = env.lmax;
   glsl << "#define ISD_KERNEL_SH 1\n"
@@ -173,6 +209,7 @@ void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, co
   glsl << "}\n";
   emitAccumulateKernel(glsl, lmax, columns, 1);
   emitAccumulateKernel(glsl, lmax, columns, 2);
+  emitAccumulatePair(glsl, lmax, columns);
   glsl << "vec3 kernelDotEnv() {\n  vec3 sum = vec3(0.0);\n";
   for (int l = 0; l <= lmax; ++l)
     for (int k = -l; k <= l; ++k) {
@@ -225,16 +262,23 @@ int64_t occurrences(const std::string& text, const std::string& token) {
 
 GeneratedShaderWork generatedShaderWork(int lmax) {
   const std::string glsl = generateEnvBandsGlsl(sh::ShCoefficientsRGB(lmax, sh::Window::kNone));
-  const std::string lobe = functionBody(glsl, "void accumulateKernel1("), dot = functionBody(glsl, "vec3 kernelDotEnv(");
+  const std::string lobe = functionBody(glsl, "void accumulateKernel1("), pair = functionBody(glsl, "void accumulatePair(");
+  const std::string dot = functionBody(glsl, "vec3 kernelDotEnv(");
   // shaders/isd.comp around them: lobe() rotates d_m by the frame (a mat3 times a vec3: 9
   // multiplies, 6 adds); groupWeights blends four cells' vec4 (4 x 4 multiplies, 3 x 4 adds).
   constexpr int64_t kRotation = 15, kGroupWeights = 28;
+  auto flops = [&](const std::string& body, int lobes) {
+    if (occurrences(body, "vec3(") != 0)
+      throw Error(ExitCode::kInternal, "the generated ISD source no longer has the shape generatedShaderWork counts");
+    return lobes * kRotation + kGroupWeights * occurrences(body, "groupWeights(") + 2 * occurrences(body, "fma(") +
+           occurrences(body, " * ") + occurrences(body, " - ") + occurrences(body, " + ") -
+           occurrences(body, "offset0 + ") - occurrences(body, "offset + ");  // the table groups' integer offsets
+  };
   GeneratedShaderWork work;
-  work.flops_per_lobe = kRotation + kGroupWeights * occurrences(lobe, "groupWeights(") + 2 * occurrences(lobe, "fma(") +
-                        occurrences(lobe, " * ") + occurrences(lobe, " - ") + occurrences(lobe, " + ") -
-                        occurrences(lobe, "offset0 + ");  // the table groups' integer offsets
+  work.flops_per_lobe = flops(lobe, 1);
+  work.flops_per_pair = flops(pair, 2);
   work.flops_per_pixel = 6 * occurrences(dot, "fma(vec3(");  // RGB
-  if (occurrences(dot, "fma(") != occurrences(dot, "fma(vec3(") || occurrences(lobe, "vec3(") != 0)
+  if (occurrences(dot, "fma(") != occurrences(dot, "fma(vec3("))
     throw Error(ExitCode::kInternal, "the generated ISD source no longer has the shape generatedShaderWork counts");
   return work;
 }

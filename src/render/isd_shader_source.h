@@ -31,12 +31,18 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env);
 
 // The generated table integral's own operation count (flops: a multiply, an add or a subtract
 // is one, an FMA two), counted in the generated text for degree `lmax`: per lobe (its rotation,
-// table weights, basis functions and accumulation) and once per pixel (the dot product with the
-// envmap). Issue 5 rates the pass by this count; its model of the paper's order is 9.3 flops per
-// basis function per lobe.
+// table weights, basis functions and accumulation), per mirror pair of lobes (one set of
+// weights), and once per pixel (the dot product with the envmap). Issue 5 rates the pass by this
+// count; its model of the paper's order is 9.3 flops per basis function per lobe.
 struct GeneratedShaderWork {
   int64_t flops_per_lobe = 0;
+  int64_t flops_per_pair = 0;
   int64_t flops_per_pixel = 0;
+  // A table pixel over `directions` lobes, mirror pairs or not (shaders/isd.comp tableIntegral).
+  int64_t flopsPerPixel(int directions, bool mirror_pairs) const {
+    return flops_per_pixel + (mirror_pairs ? flops_per_lobe + (directions - 1) / 2 * flops_per_pair
+                                           : directions * flops_per_lobe);
+  }
 };
 GeneratedShaderWork generatedShaderWork(int lmax);
 

@@ -1,8 +1,14 @@
-// The generated ISD source's operation count (issue 5 rates the pass by it), checked against
-// counts made by hand from the recurrence's structure, not from the generator.
+// The generated ISD shader's two facts the pass relies on besides its output (which the GPU tests
+// check): its operation count (issue 5 rates the pass by it), checked against counts made by hand
+// from the recurrence's structure, not from the generator; and the table check that lets it read
+// one set of weights per mirror pair.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "render/isd_pass.h"
 #include "render/isd_shader_source.h"
+#include "render/isd_table.h"
 
 namespace {
 
@@ -21,14 +27,35 @@ int64_t handCountPerLobe(int lmax) {
   return flops;
 }
 
+// A mirror pair by hand: two rotations, one set of table groups, two lobes' powers; column 0:
+// band 0 the two q added and one FMA (3), band 1 two two-multiply steps more (7), further bands
+// two three-flop steps more (9); column m > 0: band m, for C and for S, a multiply, an FMA and an
+// FMA onto K (10), band m + 1 two two-multiply steps more (14), further bands two three-flop
+// steps more (16).
+int64_t handCountPerPair(int lmax) {
+  int64_t flops = 30 + 28 * (lmax / 4 + 1) + 12 * lmax;
+  flops += 3 + (lmax >= 1 ? 7 : 0) + 9 * std::max(lmax - 1, 0);
+  for (int m = 1; m <= lmax; ++m) {
+    const int bands = lmax - m + 1;
+    flops += bands == 1 ? 10 : 24 + 16 * (bands - 2);
+  }
+  return flops;
+}
+
 TEST(GeneratedShaderWork, MatchesTheHandCount) {
   for (int lmax : {1, 2, 7, 15, 30}) {
     const isd::render::GeneratedShaderWork work = isd::render::generatedShaderWork(lmax);
     EXPECT_EQ(work.flops_per_lobe, handCountPerLobe(lmax)) << "L = " << lmax;
+    EXPECT_EQ(work.flops_per_pair, handCountPerPair(lmax)) << "L = " << lmax;
     EXPECT_EQ(work.flops_per_pixel, 6 * (lmax + 1) * (lmax + 1)) << "L = " << lmax;  // one RGB FMA per coefficient
   }
-  // Worked out in full for the benchmark's degree: 15 + 112 + 90 + 76 + 901.
-  EXPECT_EQ(isd::render::generatedShaderWork(15).flops_per_lobe, 1194);
+  // Worked out in full for the benchmark's degree: 15 + 112 + 90 + 76 + 901, and for a pair
+  // 30 + 112 + 180 + 136 + 1802; a table pixel over the 15 mirror-pair lobes adds 6 x 256.
+  const isd::render::GeneratedShaderWork work = isd::render::generatedShaderWork(15);
+  EXPECT_EQ(work.flops_per_lobe, 1194);
+  EXPECT_EQ(work.flops_per_pair, 2260);
+  EXPECT_EQ(work.flopsPerPixel(15, true), 1194 + 7 * 2260 + 1536);
+  EXPECT_EQ(work.flopsPerPixel(31, false), 31 * 1194 + 1536);
 }
 
 TEST(GeneratedShaderWork, IsAboutHalfOfThePaperOrder) {
@@ -37,6 +64,26 @@ TEST(GeneratedShaderWork, IsAboutHalfOfThePaperOrder) {
   const double per_basis = double(isd::render::generatedShaderWork(15).flops_per_lobe) / 256.0;
   EXPECT_GT(per_basis, 4.0);
   EXPECT_LT(per_basis, 5.0);
+}
+
+// The real tables: the mirror-pair decomposition has the structure, the general one does not; a
+// mirror pair whose weights differ anywhere, or whose directions are not mirrored, is refused.
+TEST(HasMirrorPairs, HoldsExactlyForTheMirrorPairTables) {
+  const isd::sh::ShCoefficientsRGB env(4, isd::sh::Window::kNone);
+  using isd::sh::DirectionUsage;
+  const auto pairs = isd::render::makeIsdSetup(4, env, isd::render::IsdVariant::kGenerated, DirectionUsage::kMirrorPairs, nullptr);
+  const auto general = isd::render::makeIsdSetup(4, env, isd::render::IsdVariant::kGenerated, DirectionUsage::kMinimumNorm, nullptr);
+  EXPECT_TRUE(isd::render::hasMirrorPairs(pairs.table));
+  EXPECT_FALSE(isd::render::hasMirrorPairs(general.table));
+
+  isd::render::IsdTableData broken = pairs.table;
+  const size_t directions = broken.directions.size();
+  ASSERT_EQ(directions, 5u);
+  broken.weights[7 * directions + 3] = std::nextafter(broken.weights[7 * directions + 3], 1.0f);  // lobe 3 of pair (3, 4)
+  EXPECT_FALSE(isd::render::hasMirrorPairs(broken));
+  broken = pairs.table;
+  broken.directions[2].y = -broken.directions[2].y + 0.5f;
+  EXPECT_FALSE(isd::render::hasMirrorPairs(broken));
 }
 
 }  // namespace
