@@ -66,14 +66,13 @@ vec3 lobe(mat3 frame, int m) { return toShFrame(frame * texelFetch(directions, m
 // integral with the sums over lobes and over the envmap's coefficients swapped, so that the RGB
 // multiply-adds run once per pixel instead of once per lobe. Lobes two at a time.
 vec3 tableIntegral(mat3 frame, Cells cells, int direction_count) {
-  clearKernel();
+  startKernel(cells, lobe(frame, 0), 0);
   if (kMirrorPairs) {  // one set of table weights serves both lobes of a pair
-    accumulateKernel1(cells, lobe(frame, 0), 0);
     for (int m = 1; m + 1 < direction_count; m += 2)
       accumulatePair(cells, lobe(frame, m), lobe(frame, m + 1), m * kBandGroups);
     return kernelDotEnv();
   }
-  int m = 0;
+  int m = 1;
   for (; m + 1 < direction_count; m += 2)
     accumulateKernel2(cells, lobe(frame, m), m * kBandGroups, lobe(frame, m + 1), (m + 1) * kBandGroups);
   if (m < direction_count) accumulateKernel1(cells, lobe(frame, m), m * kBandGroups);

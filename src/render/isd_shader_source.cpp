@@ -115,10 +115,11 @@ void emitEnvBands(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, co
 // accumulateKernel<N>(cells, s0_, offset0, ...): the weighted basis functions of N lobes added to
 // kernel_sh, K_l^k += w_l^m q~_l (C_k or S_k) (the 1/s_l waits for kernelDotEnv). N lobes a call
 // so that each accumulator is read and written once for N multiply-adds (N = 2 measured fastest:
-// docs/method.md).
-void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<Column>& columns, int lobes) {
+// docs/method.md). startKernel(cells, s0_, offset0) is the one-lobe form that assigns K instead.
+void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<Column>& columns, int lobes,
+                          bool start = false) {
   const char* lanes = "xyzw";
-  glsl << "void accumulateKernel" << lobes << "(Cells cells";
+  glsl << "void " << (start ? "startKernel" : "accumulateKernel" + std::to_string(lobes)) << "(Cells cells";
   for (int d = 0; d < lobes; ++d) glsl << ", vec3 s" << d << "_, int offset" << d;
   glsl << ") {\n";
   for (int d = 0; d < lobes; ++d) {
@@ -142,12 +143,13 @@ void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<
       glsl << "    {";
       for (int d = 0; d < lobes; ++d) {
         const std::string n = std::to_string(d), weight = "w" + std::to_string(l / 4) + "_" + n + "." + lanes[l % 4];
+        const std::string c = "c" + std::to_string(m) + "_" + n, s = "s" + std::to_string(m) + "_" + n;
         if (m == 0) {
-          cosine = "fma(" + weight + ", q" + n + ", " + cosine + ")";
+          cosine = start ? weight + " * q" + n : "fma(" + weight + ", q" + n + ", " + cosine + ")";
         } else {
           glsl << " float wq" << n << " = " << weight << " * q" << n << ";";
-          cosine = "fma(wq" + n + ", c" + std::to_string(m) + "_" + n + ", " + cosine + ")";
-          sine = "fma(wq" + n + ", s" + std::to_string(m) + "_" + n + ", " + sine + ")";
+          cosine = start ? "wq" + n + " * " + c : "fma(wq" + n + ", " + c + ", " + cosine + ")";
+          sine = start ? "wq" + n + " * " + s : "fma(wq" + n + ", " + s + ", " + sine + ")";
         }
       }
       glsl << "\n      kernel_sh[" << centre + m << "] = " << cosine << ";\n";
@@ -203,10 +205,8 @@ void emitAccumulatePair(std::ostringstream& glsl, int lmax, const std::vector<Co
 void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, const std::vector<Column>& columns) {
   const int lmax = env.lmax;
   glsl << "#define ISD_KERNEL_SH 1\n"
-       << "float kernel_sh[(kLmax + 1) * (kLmax + 1)];\n"
-       << "void clearKernel() {\n";
-  for (int i = 0; i < (lmax + 1) * (lmax + 1); ++i) glsl << "  kernel_sh[" << i << "] = 0.0;\n";
-  glsl << "}\n";
+       << "float kernel_sh[(kLmax + 1) * (kLmax + 1)];\n";
+  emitAccumulateKernel(glsl, lmax, columns, 1, true);
   emitAccumulateKernel(glsl, lmax, columns, 1);
   emitAccumulateKernel(glsl, lmax, columns, 2);
   emitAccumulatePair(glsl, lmax, columns);
@@ -262,7 +262,8 @@ int64_t occurrences(const std::string& text, const std::string& token) {
 
 GeneratedShaderWork generatedShaderWork(int lmax) {
   const std::string glsl = generateEnvBandsGlsl(sh::ShCoefficientsRGB(lmax, sh::Window::kNone));
-  const std::string lobe = functionBody(glsl, "void accumulateKernel1("), pair = functionBody(glsl, "void accumulatePair(");
+  const std::string first = functionBody(glsl, "void startKernel("), lobe = functionBody(glsl, "void accumulateKernel1(");
+  const std::string two = functionBody(glsl, "void accumulateKernel2("), pair = functionBody(glsl, "void accumulatePair(");
   const std::string dot = functionBody(glsl, "vec3 kernelDotEnv(");
   // shaders/isd.comp around them: lobe() rotates d_m by the frame (a mat3 times a vec3: 9
   // multiplies, 6 adds); groupWeights blends four cells' vec4 (4 x 4 multiplies, 3 x 4 adds).
@@ -272,10 +273,12 @@ GeneratedShaderWork generatedShaderWork(int lmax) {
       throw Error(ExitCode::kInternal, "the generated ISD source no longer has the shape generatedShaderWork counts");
     return lobes * kRotation + kGroupWeights * occurrences(body, "groupWeights(") + 2 * occurrences(body, "fma(") +
            occurrences(body, " * ") + occurrences(body, " - ") + occurrences(body, " + ") -
-           occurrences(body, "offset0 + ") - occurrences(body, "offset + ");  // the table groups' integer offsets
+           occurrences(body, "groupWeights(");  // each call's integer offset + g is not a flop
   };
   GeneratedShaderWork work;
+  work.flops_first_lobe = flops(first, 1);
   work.flops_per_lobe = flops(lobe, 1);
+  work.flops_two_lobes = flops(two, 2);
   work.flops_per_pair = flops(pair, 2);
   work.flops_per_pixel = 6 * occurrences(dot, "fma(vec3(");  // RGB
   if (occurrences(dot, "fma(") != occurrences(dot, "fma(vec3("))

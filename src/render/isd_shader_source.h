@@ -25,8 +25,8 @@ constexpr int kMaxGeneratedDegree = 30;
 
 // GLSL defining `vec3 bands[kLmax + 1]`, `void envBands(vec3 s)` and `bandTotal()` for these
 // coefficients, unrolled (the same math as shaders/include/generic/isd_env_bands.glsl), and the
-// table integral in the swapped order (ISD_KERNEL_SH: clearKernel, accumulateKernel1/2,
-// kernelDotEnv; shaders/isd.comp says how they are used).
+// table integral in the swapped order (ISD_KERNEL_SH: startKernel, accumulateKernel1/2,
+// accumulatePair, kernelDotEnv; shaders/isd.comp says how they are used).
 std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env);
 
 // The generated table integral's own operation count (flops: a multiply, an add or a subtract
@@ -35,13 +35,16 @@ std::string generateEnvBandsGlsl(const sh::ShCoefficientsRGB& env);
 // weights), and once per pixel (the dot product with the envmap). Issue 5 rates the pass by this
 // count; its model of the paper's order is 9.3 flops per basis function per lobe.
 struct GeneratedShaderWork {
-  int64_t flops_per_lobe = 0;
-  int64_t flops_per_pair = 0;
-  int64_t flops_per_pixel = 0;
+  int64_t flops_first_lobe = 0;  // startKernel: assigns K
+  int64_t flops_per_lobe = 0;    // accumulateKernel1
+  int64_t flops_two_lobes = 0;   // accumulateKernel2
+  int64_t flops_per_pair = 0;    // accumulatePair
+  int64_t flops_per_pixel = 0;   // kernelDotEnv
   // A table pixel over `directions` lobes, mirror pairs or not (shaders/isd.comp tableIntegral).
   int64_t flopsPerPixel(int directions, bool mirror_pairs) const {
-    return flops_per_pixel + (mirror_pairs ? flops_per_lobe + (directions - 1) / 2 * flops_per_pair
-                                           : directions * flops_per_lobe);
+    const int64_t rest = directions - 1;
+    return flops_per_pixel + flops_first_lobe +
+           (mirror_pairs ? rest / 2 * flops_per_pair : rest / 2 * flops_two_lobes + rest % 2 * flops_per_lobe);
   }
 };
 GeneratedShaderWork generatedShaderWork(int lmax);

@@ -47,15 +47,19 @@ TEST(GeneratedShaderWork, MatchesTheHandCount) {
     const isd::render::GeneratedShaderWork work = isd::render::generatedShaderWork(lmax);
     EXPECT_EQ(work.flops_per_lobe, handCountPerLobe(lmax)) << "L = " << lmax;
     EXPECT_EQ(work.flops_per_pair, handCountPerPair(lmax)) << "L = " << lmax;
+    // The first lobe assigns K: a multiply instead of an FMA for each of its (L+1)^2 terms.
+    EXPECT_EQ(work.flops_first_lobe, handCountPerLobe(lmax) - (lmax + 1) * (lmax + 1)) << "L = " << lmax;
+    EXPECT_EQ(work.flops_two_lobes, 2 * handCountPerLobe(lmax)) << "L = " << lmax;
     EXPECT_EQ(work.flops_per_pixel, 6 * (lmax + 1) * (lmax + 1)) << "L = " << lmax;  // one RGB FMA per coefficient
   }
   // Worked out in full for the benchmark's degree: 15 + 112 + 90 + 76 + 901, and for a pair
-  // 30 + 112 + 180 + 136 + 1802; a table pixel over the 15 mirror-pair lobes adds 6 x 256.
+  // 30 + 112 + 180 + 136 + 1802; a table pixel adds 6 x 256 for its dot product.
   const isd::render::GeneratedShaderWork work = isd::render::generatedShaderWork(15);
   EXPECT_EQ(work.flops_per_lobe, 1194);
   EXPECT_EQ(work.flops_per_pair, 2260);
-  EXPECT_EQ(work.flopsPerPixel(15, true), 1194 + 7 * 2260 + 1536);
-  EXPECT_EQ(work.flopsPerPixel(31, false), 31 * 1194 + 1536);
+  EXPECT_EQ(work.flopsPerPixel(15, true), (1194 - 256) + 7 * 2260 + 1536);
+  EXPECT_EQ(work.flopsPerPixel(31, false), (1194 - 256) + 30 * 1194 + 1536);
+  EXPECT_EQ(work.flopsPerPixel(4, false), (1194 - 256) + 3 * 1194 + 1536);  // an even count ends on one lobe
 }
 
 TEST(GeneratedShaderWork, IsAboutHalfOfThePaperOrder) {
