@@ -23,6 +23,15 @@ std::string literal(double value) {
   return s;
 }
 
+// prefix + index + suffix, built by appending: GCC 12 warns falsely (-Wrestrict) on
+// `"literal" + std::to_string(..)`.
+std::string name(const char* prefix, int index, const char* suffix = "") {
+  std::string text(prefix);
+  text += std::to_string(index);
+  text += suffix;
+  return text;
+}
+
 std::string vec3Literal(const std::array<double, 3>& v) {
   return "vec3(" + literal(v[0]) + ", " + literal(v[1]) + ", " + literal(v[2]) + ")";
 }
@@ -73,7 +82,7 @@ void emitStep(std::ostringstream& glsl, const Column& column, int m, int l, cons
 void emitPowers(std::ostringstream& glsl, int lmax, const std::string& x, const std::string& y, const std::string& suffix) {
   glsl << "  float c0" << suffix << " = 1.0, s0" << suffix << " = 0.0;\n";
   for (int m = 1; m <= lmax; ++m) {
-    const std::string c = "c" + std::to_string(m - 1) + suffix, s = "s" + std::to_string(m - 1) + suffix;
+    const std::string c = name("c", m - 1) + suffix, s = name("s", m - 1) + suffix;
     glsl << "  float c" << m << suffix << " = " << x << " * " << c << " - " << y << " * " << s << ", s" << m << suffix
          << " = " << x << " * " << s << " + " << y << " * " << c << ";\n";
   }
@@ -138,12 +147,12 @@ void emitAccumulateKernel(std::ostringstream& glsl, int lmax, const std::vector<
         emitStep(glsl, columns[m], m, l, "q" + n, "qp" + n, "z" + n);
       }
       const int centre = l * (l + 1);
-      std::string cosine = "kernel_sh[" + std::to_string(centre + m) + "]";
-      std::string sine = "kernel_sh[" + std::to_string(centre - m) + "]";
+      std::string cosine = name("kernel_sh[", centre + m, "]"), sine = name("kernel_sh[", centre - m, "]");
       glsl << "    {";
       for (int d = 0; d < lobes; ++d) {
-        const std::string n = std::to_string(d), weight = "w" + std::to_string(l / 4) + "_" + n + "." + lanes[l % 4];
-        const std::string c = "c" + std::to_string(m) + "_" + n, s = "s" + std::to_string(m) + "_" + n;
+        const std::string n = std::to_string(d);
+        const std::string weight = name("w", l / 4, "_") + n + "." + lanes[l % 4];
+        const std::string c = name("c", m, "_") + n, s = name("s", m, "_") + n;
         if (m == 0) {
           cosine = start ? weight + " * q" + n : "fma(" + weight + ", q" + n + ", " + cosine + ")";
         } else {
@@ -187,7 +196,7 @@ void emitAccumulatePair(std::ostringstream& glsl, int lmax, const std::vector<Co
         emitStep(glsl, columns[m], m, l, "q" + n, "qp" + n, "z" + n);
       }
       const int centre = l * (l + 1);
-      const std::string weight = "w" + std::to_string(l / 4) + "." + lanes[l % 4], k = std::to_string(m);
+      const std::string weight = name("w", l / 4, ".") + lanes[l % 4], k = std::to_string(m);
       if (m == 0) {
         glsl << "    kernel_sh[" << centre << "] = fma(" << weight << ", q0 + q1, kernel_sh[" << centre << "]);\n";
       } else {
