@@ -2,8 +2,10 @@
 //  - generic: shaders/isd.comp as built, env coefficients and recurrence constants read in loops
 //    (the variant for GPUs with fast uniform loads, and the cross-check);
 //  - generated: the same shader with envBands() fully unrolled, recurrence constants and the
-//    envmap's coefficients as literals, compiled at run time. On lavapipe 22.3 this is the fast one:
-//    it has no scalar path for loop-indexed buffer loads.
+//    envmap's coefficients as literals, compiled at run time, and its table integral summed in the
+//    swapped order (the rotated kernel's SH over the lobes, then one dot product with the envmap:
+//    docs/method.md "ISD"). On lavapipe 22.3 this is the fast one: it has no scalar path for
+//    loop-indexed buffer loads.
 // Generated SPIR-V is cached on disk under a hash of its full source.
 //
 // Lavapipe (Mesa 22.3) compiles compute shaders as LLVM coroutines, and that compile grows
