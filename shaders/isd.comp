@@ -101,10 +101,18 @@ vec3 tangentOffset(vec3 r, vec3 t, vec3 b, float a_offset, float b_offset) {
 vec3 cubature(vec3 r, vec3 t, float sigma_major, float sigma_minor) {
   vec3 b = cross(r, t);
   float step_major = 1.7320508 * sigma_major, step_minor = 1.7320508 * sigma_minor;
+#ifdef ISD_KERNEL_SH
+  // The five points' kernel in SH, then one dot product with the envmap (as tableIntegral).
+  startPointKernel(toShFrame(r));
+  accumulatePoints(toShFrame(tangentOffset(r, t, b, step_major, 0.0)), toShFrame(tangentOffset(r, t, b, -step_major, 0.0)));
+  accumulatePoints(toShFrame(tangentOffset(r, t, b, 0.0, step_minor)), toShFrame(tangentOffset(r, t, b, 0.0, -step_minor)));
+  return kernelDotEnv() / 6.0;
+#else
   vec3 sum = envAt(r) * 2.0;
   sum += envAt(tangentOffset(r, t, b, step_major, 0.0)) + envAt(tangentOffset(r, t, b, -step_major, 0.0));
   sum += envAt(tangentOffset(r, t, b, 0.0, step_minor)) + envAt(tangentOffset(r, t, b, 0.0, -step_minor));
   return sum / 6.0;
+#endif
 }
 
 void main() {

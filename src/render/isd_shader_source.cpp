@@ -211,6 +211,48 @@ void emitAccumulatePair(std::ostringstream& glsl, int lmax, const std::vector<Co
   glsl << "}\n";
 }
 
+// startPointKernel(s0_) assigns K = 2 y(s0) and accumulatePoints(s0_, s1_) adds y(s0) + y(s1):
+// the adaptive path's 5-point cubature (shaders/isd.comp), weights 2:1:1:1:1 over 6, in the
+// swapped order, K = sum_j w_j y(p_j), I = e . K / 6. The weights are the same for every band, so
+// they go into the columns' seeds (the recurrence is linear in q): a point costs its basis
+// functions and one multiply-add each, where envBands pays the RGB multiply-adds per point.
+void emitPointKernel(std::ostringstream& glsl, int lmax, const std::vector<Column>& columns, bool start) {
+  const int points = start ? 1 : 2;
+  glsl << "void " << (start ? "startPointKernel(vec3 s0_" : "accumulatePoints(vec3 s0_, vec3 s1_") << ") {\n";
+  for (int d = 0; d < points; ++d) {
+    const std::string n = std::to_string(d);
+    glsl << "  float x" << n << " = s" << n << "_.x, y" << n << " = s" << n << "_.y, z" << n << " = s" << n << "_.z;\n";
+    emitPowers(glsl, lmax, "x" + n, "y" + n, "_" + n);
+  }
+  for (int m = 0; m <= lmax; ++m) {
+    glsl << "  {\n";
+    for (int d = 0; d < points; ++d)
+      glsl << "    float qp" << d << " = 0.0, q" << d << " = " << literal(columns[m].seed * (start ? 2.0 : 1.0)) << ";\n";
+    for (int l = m; l <= lmax; ++l) {
+      for (int d = 0; d < points; ++d) {
+        const std::string n = std::to_string(d);
+        emitStep(glsl, columns[m], m, l, "q" + n, "qp" + n, "z" + n);
+      }
+      const int centre = l * (l + 1);
+      const std::string k = std::to_string(m);
+      const std::string cosine = name("kernel_sh[", centre + m, "]"), sine = name("kernel_sh[", centre - m, "]");
+      if (start && m == 0) {
+        glsl << "    " << cosine << " = q0;\n";
+      } else if (start) {
+        glsl << "    " << cosine << " = q0 * c" << k << "_0;\n";
+        glsl << "    " << sine << " = q0 * s" << k << "_0;\n";
+      } else if (m == 0) {
+        glsl << "    " << cosine << " = " << cosine << " + (q0 + q1);\n";
+      } else {
+        glsl << "    " << cosine << " = fma(q1, c" << k << "_1, fma(q0, c" << k << "_0, " << cosine << "));\n";
+        glsl << "    " << sine << " = fma(q1, s" << k << "_1, fma(q0, s" << k << "_0, " << sine << "));\n";
+      }
+    }
+    glsl << "  }\n";
+  }
+  glsl << "}\n";
+}
+
 void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, const std::vector<Column>& columns) {
   const int lmax = env.lmax;
   glsl << "#define ISD_KERNEL_SH 1\n"
@@ -219,6 +261,8 @@ void emitKernelSh(std::ostringstream& glsl, const sh::ShCoefficientsRGB& env, co
   emitAccumulateKernel(glsl, lmax, columns, 1);
   emitAccumulateKernel(glsl, lmax, columns, 2);
   emitAccumulatePair(glsl, lmax, columns);
+  emitPointKernel(glsl, lmax, columns, true);
+  emitPointKernel(glsl, lmax, columns, false);
   glsl << "vec3 kernelDotEnv() {\n  vec3 sum = vec3(0.0);\n";
   for (int l = 0; l <= lmax; ++l)
     for (int k = -l; k <= l; ++k) {

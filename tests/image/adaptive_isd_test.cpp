@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "content/default_envmap.h"
 #include "content/default_scene.h"
@@ -52,12 +53,13 @@ class AdaptiveIsd : public ::testing::Test {
   static scene::Scene scene() { return scene::loadGltfFromMemory(glb_, ".", "default scene"); }
 
   // One ISD frame of the default scene: plain when tolerance < 0, else adaptive.
-  static ImageRGB render(double tolerance, render::FrameTimings* timings, ImageRGB* axis = nullptr) {
+  static ImageRGB render(double tolerance, render::FrameTimings* timings, ImageRGB* axis = nullptr,
+                         render::IsdVariant variant = render::IsdVariant::kGenerated) {
     scene::Scene s = scene();
     render::RenderSettings settings;
     settings.width = kWidth;
     settings.height = kHeight;
-    settings.isd = render::makeIsdSetup(15, env_.coefficients, render::IsdVariant::kGenerated, sh::kDefaultUsage, nullptr);
+    settings.isd = render::makeIsdSetup(15, env_.coefficients, variant, sh::kDefaultUsage, nullptr);
     if (tolerance >= 0) {
       sh::AdaptivePathParams params;
       params.tolerance = tolerance;
@@ -112,6 +114,36 @@ TEST_F(AdaptiveIsd, MatchesPlainIsdWithinItsTolerance) {
   // The cheap paths carry most pixels on this scene (the point of the exercise).
   EXPECT_GT(loose_timings.path_pixels[sh::kPathDelta] + loose_timings.path_pixels[sh::kPathCubature],
             loose_timings.mirror_pixels / 2);
+}
+
+// The generated shader sums the cubature's five points in the swapped order (their kernel in SH,
+// then one dot product with the envmap: src/render/isd_shader_source.cpp); the generic one
+// evaluates E_L at each point with loops over buffers. Same paths, same pixels: the images may
+// differ by float rounding only (the bounds of tests/image/isd_accuracy_test.cpp, relative to the
+// pixel's brightest channel).
+TEST_F(AdaptiveIsd, GeneratedPathsMatchTheGenericShader) {
+  render::FrameTimings generated_timings, generic_timings;
+  ImageRGB axis;
+  const ImageRGB generated = render(0.01, &generated_timings, &axis);
+  const ImageRGB generic = render(0.01, &generic_timings, nullptr, render::IsdVariant::kGeneric);
+  ASSERT_EQ(generated_timings.path_pixels, generic_timings.path_pixels);
+  ASSERT_GT(generated_timings.path_pixels[sh::kPathCubature], 10000u);
+  std::vector<double> errors;
+  for (size_t i = 0; i < axis.texels.size() / 3; ++i) {
+    if (axis.texels[3 * i] == 0 && axis.texels[3 * i + 1] == 0 && axis.texels[3 * i + 2] == 0) continue;
+    double scale = 1e-6, error = 0;
+    for (int c = 0; c < 3; ++c) {
+      scale = std::max(scale, double(std::abs(generic.texels[3 * i + c])));
+      error = std::max(error, double(std::abs(generated.texels[3 * i + c] - generic.texels[3 * i + c])));
+    }
+    errors.push_back(error / scale);
+  }
+  ASSERT_GT(errors.size(), 20000u);
+  std::sort(errors.begin(), errors.end());
+  std::printf("generated against generic, adaptive: %zu mirror pixels, relative difference median %.2e, worst %.2e\n",
+              errors.size(), errors[errors.size() / 2], errors.back());
+  EXPECT_LT(errors.back(), 5e-4);
+  EXPECT_LT(errors[errors.size() / 2], 1e-5);
 }
 
 TEST_F(AdaptiveIsd, SceneWithoutMirrorsBuildsNoFilterPipelines) {
