@@ -27,7 +27,7 @@ void main() {
   // Draws are issued per material, so the texture index is dynamically uniform.
   if (texture_index >= 0) base *= texture(textures[texture_index], in_uv);
 
-  // Surfaces are two-sided: a back face shows its normal flipped towards the viewer.
+  // A back face (drawn only for double-sided materials) shows its normal flipped towards the viewer.
   vec3 normal = normalize(in_normal);
   if (!gl_FrontFacing) normal = -normal;
 

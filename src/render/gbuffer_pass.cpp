@@ -141,7 +141,6 @@ void GbufferPass::createPipeline(gpu::Context& context, uint32_t texture_count) 
   viewport_state.pScissors = &scissor;
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;  // two-sided: mirrors are seen from either side
   // glTF fronts are counter-clockwise seen from the viewer. Vulkan's facing is the sign of the
   // area in framebuffer coordinates (y down), and our projection flips y as well (row 0 at the
   // top), so the two flips cancel: counter-clockwise. (Checked by the curvature test, whose dn/dx
@@ -172,9 +171,14 @@ void GbufferPass::createPipeline(gpu::Context& context, uint32_t texture_count) 
   info.pColorBlendState = &blend_state;
   info.layout = pipeline_layout_.get();
   info.renderPass = render_pass_.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  pipeline_ = gpu::DeviceHandle<VkPipeline>(context.device(), pipeline, vkDestroyPipeline);
+  // glTF's doubleSided: single-sided materials cull their back faces (which also spares the
+  // rasterizer the hidden half of every closed mesh); double-sided ones draw them, normal flipped.
+  for (bool double_sided : {false, true}) {
+    raster.cullMode = double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateGraphicsPipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    pipelines_[double_sided] = gpu::DeviceHandle<VkPipeline>(context.device(), pipeline, vkDestroyPipeline);
+  }
 }
 
 void GbufferPass::record(VkCommandBuffer cmd, const shared::GbufferPush& push) const {
@@ -186,7 +190,6 @@ void GbufferPass::record(VkCommandBuffer cmd, const shared::GbufferPush& push) c
   begin.clearValueCount = static_cast<uint32_t>(clears.size());
   begin.pClearValues = clears.data();
   vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
   VkDescriptorSet set = descriptors_.get();
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_.get(), 0, 1, &set, 0, nullptr);
   vkCmdPushConstants(cmd, pipeline_layout_.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -195,7 +198,14 @@ void GbufferPass::record(VkCommandBuffer cmd, const shared::GbufferPush& push) c
   VkBuffer vertex_buffer = scene_.vertices.get();
   vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
   vkCmdBindIndexBuffer(cmd, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
-  for (const DrawRange& draw : scene_.draws) vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, 0, 0);
+  int bound = -1;  // descriptor sets and push constants stay valid across the two compatible pipelines
+  for (const DrawRange& draw : scene_.draws) {
+    if (bound != int(draw.double_sided)) {
+      bound = int(draw.double_sided);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_[bound].get());
+    }
+    vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, 0, 0);
+  }
   vkCmdEndRenderPass(cmd);
 }
 

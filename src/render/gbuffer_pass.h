@@ -36,7 +36,7 @@ class GbufferPass {
   gpu::DeviceHandle<VkFramebuffer> framebuffer_;
   gpu::DeviceHandle<VkDescriptorSetLayout> set_layout_;
   gpu::DeviceHandle<VkPipelineLayout> pipeline_layout_;
-  gpu::DeviceHandle<VkPipeline> pipeline_;
+  gpu::DeviceHandle<VkPipeline> pipelines_[2];  // [double_sided]: back faces culled, drawn
   gpu::DescriptorSet descriptors_;
 };
 

@@ -24,7 +24,8 @@ GpuScene uploadScene(gpu::Context& context, const scene::Scene& scene) {
   for (size_t i = 0; i < order.size(); ++i) {
     uint32_t triangle = order[i];
     if (i == 0 || material_of(triangle) != material_of(order[i - 1]))
-      gpu_scene.draws.push_back({static_cast<uint32_t>(indices.size()), 0});
+      gpu_scene.draws.push_back({static_cast<uint32_t>(indices.size()), 0,
+                                 scene.materials.at(material_of(triangle)).double_sided});
     for (int corner = 0; corner < 3; ++corner) indices.push_back(scene.indices[3 * triangle + corner]);
     gpu_scene.draws.back().index_count += 3;
   }

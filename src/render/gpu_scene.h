@@ -14,6 +14,7 @@ namespace isd::render {
 struct DrawRange {
   uint32_t first_index;
   uint32_t index_count;
+  bool double_sided;  // the material's: back faces drawn (normal flipped) rather than culled
 };
 
 struct GpuScene {

@@ -84,7 +84,7 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
       computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingIsdLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  const int32_t constants[3] = {table.lmax, mode, hasMirrorPairs(table) ? VK_TRUE : VK_FALSE};
+  const int32_t constants[3] = {table.lmax, mode, static_cast<int32_t>(hasMirrorPairs(table) ? VK_TRUE : VK_FALSE)};
   const VkSpecializationMapEntry entries[3] = {
       {0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}, {2, 2 * sizeof(int32_t), sizeof(VkBool32)}};
   VkSpecializationInfo specialization{3, entries, sizeof(constants), constants};

@@ -37,6 +37,7 @@ struct Material {
   float metallic = 1.0f;       // metallicFactor
   float roughness = 1.0f;      // roughnessFactor
   int base_color_texture = -1; // index into Scene::textures, or -1
+  bool double_sided = false;   // doubleSided: false culls back faces (glTF's default)
 };
 
 // A pinhole camera: vertical field of view in degrees, up is the camera's own up vector.

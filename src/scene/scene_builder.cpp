@@ -74,6 +74,7 @@ class SceneBuilder {
         fail("material " + std::to_string(i) + " has a non-finite metallic or roughness factor");
       material.metallic = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
       material.roughness = static_cast<float>(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
+      material.double_sided = source.doubleSided;
       const int texture = pbr.baseColorTexture.index;
       if (texture >= 0) {
         // Indices were range-checked before loading (gltf_precheck); the image may still lack a

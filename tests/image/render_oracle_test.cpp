@@ -38,10 +38,12 @@ FloorSetup makeFloor() {
   return setup;
 }
 
+// From either side: the floor's plane lies ahead of the eye along the ray.
 bool hitsFloor(const render::CameraFrame& frame, float px, float py) {
   glm::vec3 d = render::cameraRay(frame, px, py, kWidth, kHeight);
-  if (d.y >= 0.0f) return false;
+  if (d.y == 0.0f) return false;
   float t = (-1.0f - frame.eye.y) / d.y;
+  if (!(t > 0.0f)) return false;
   glm::vec3 p = frame.eye + t * d;
   return p.x > -2.0f && p.x < 2.0f && p.z < -1.0f && p.z > -6.0f;
 }
@@ -104,6 +106,44 @@ TEST(RenderOracle, BackgroundAndFlatMirrorMatchCpuLookup) {
   EXPECT_GT(background_pixels, 3000);
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   EXPECT_LT(errors[errors.size() / 2], 1e-3f) << "median relative error";
+}
+
+// glTF's doubleSided (false by default): the floor seen from below is culled, so the background
+// shows through; double-sided, it is a mirror whose normal faces the viewer, (0, -1, 0).
+TEST(RenderOracle, BackFacesAreCulledUnlessDoubleSided) {
+  FloorSetup setup = makeFloor();
+  setup.camera.eye = glm::vec3(0.0f, -2.0f, 0.0f);
+  setup.camera.target = glm::vec3(0.0f, -1.5f, -3.0f);
+  ImageRGB envmap = makeTestEnvmap(256);
+  render::CameraFrame frame = render::makeCameraFrame(setup.camera, kWidth, kHeight, 0.01f);
+  for (bool double_sided : {false, true}) {
+    setup.scene.materials[0].double_sided = double_sided;
+    ImageRGB image = renderNone(setup.scene, envmap, setup.camera);
+    int floor_pixels = 0, failures = 0;
+    for (int y = 0; y < kHeight; ++y)
+      for (int x = 0; x < kWidth; ++x) {
+        PixelClass kind = classify(frame, x, y);
+        if (kind == PixelClass::kEdge) continue;
+        glm::vec3 d = render::cameraRay(frame, x + 0.5f, y + 0.5f, kWidth, kHeight);
+        glm::vec3 range, expected;
+        if (kind == PixelClass::kMirror && double_sided) {
+          expected = setup.tint * sampleEquirectCpu(envmap, glm::reflect(d, glm::vec3(0, -1, 0)), &range);
+          range *= setup.tint;
+        } else {
+          expected = sampleEquirectCpu(envmap, d, &range);
+        }
+        floor_pixels += kind == PixelClass::kMirror;
+        for (int c = 0; c < 3; ++c) {
+          float error = std::abs(image.at(x, y)[c] - expected[c]);
+          if (error > kRelativeRounding * (1.0f + std::abs(expected[c])) + kTexelRangeFraction * range[c] &&
+              ++failures <= 3)
+            ADD_FAILURE() << (double_sided ? "double" : "single") << "-sided, pixel (" << x << ", " << y
+                          << ") channel " << c << ": GPU " << image.at(x, y)[c] << ", CPU " << expected[c];
+        }
+      }
+    EXPECT_EQ(failures, 0) << (double_sided ? "double-sided" : "single-sided");
+    EXPECT_GT(floor_pixels, 3000) << "the floor, seen from below, should cover a good part of the image";
+  }
 }
 
 TEST(RenderOracle, SameSceneRendersIdenticallyTwice) {

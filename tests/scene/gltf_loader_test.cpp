@@ -126,6 +126,29 @@ TEST(GltfLoader, MirroringTransformFlipsWindingToStayFrontFacing) {
   expectVec3Near(windingNormal(scene, 0), {0, 0, 1});
 }
 
+// glTF's doubleSided defaults to false (back faces culled); the material's flag is kept.
+TEST(GltfLoader, DoubleSidedIsReadAndDefaultsToFalse) {
+  TempDir dir;
+  GltfFixture fixture;
+  fixture.addStandardTriangle();
+  fixture.doc["materials"] = nlohmann::json::array({{{"name", "one-sided"}}, {{"name", "two-sided"}, {"doubleSided", true}}});
+  fixture.doc["meshes"][0]["primitives"].push_back(fixture.doc["meshes"][0]["primitives"][0]);
+  fixture.doc["meshes"][0]["primitives"][0]["material"] = 0;
+  fixture.doc["meshes"][0]["primitives"][1]["material"] = 1;
+  fixture.writeGlb(dir / "sides.glb");
+  const auto scene = loadGltfFile(dir / "sides.glb");
+  ASSERT_GE(scene.materials.size(), 2u);
+  EXPECT_FALSE(scene.materials[0].double_sided);
+  EXPECT_TRUE(scene.materials[1].double_sided);
+  // A primitive without a material gets glTF's default material, which is one-sided.
+  GltfFixture bare;
+  bare.addStandardTriangle();
+  bare.writeGlb(dir / "bare.glb");
+  const auto bare_scene = loadGltfFile(dir / "bare.glb");
+  ASSERT_FALSE(bare_scene.materials.empty());
+  EXPECT_FALSE(bare_scene.materials.back().double_sided);
+}
+
 TEST(GltfLoader, NormalsTransformByInverseTranspose) {
   TempDir dir;
   GltfFixture fixture;
