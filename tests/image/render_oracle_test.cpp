@@ -57,6 +57,31 @@ PixelClass classify(const render::CameraFrame& frame, int x, int y) {
   return hits == 9 ? PixelClass::kMirror : hits == 0 ? PixelClass::kBackground : PixelClass::kEdge;
 }
 
+// visit(x, y, ray, on_floor) for every pixel whose 3x3 neighbourhood is all floor or all background.
+template <class Visit>
+void forEachUnambiguousPixel(const render::CameraFrame& frame, Visit&& visit) {
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const PixelClass kind = classify(frame, x, y);
+      if (kind != PixelClass::kEdge)
+        visit(x, y, render::cameraRay(frame, x + 0.5f, y + 0.5f, kWidth, kHeight), kind == PixelClass::kMirror);
+    }
+}
+
+// What the oracle expects where the ray d lands: on the floor, the tinted reflection about its
+// `normal`; elsewhere the envmap itself. `range` is the texel spread the tolerance scales with.
+glm::vec3 expectedRadiance(const FloorSetup& setup, const ImageRGB& envmap, glm::vec3 d, bool on_floor,
+                           glm::vec3 normal, glm::vec3* range) {
+  if (!on_floor) return sampleEquirectCpu(envmap, d, range);
+  const glm::vec3 value = setup.tint * sampleEquirectCpu(envmap, glm::reflect(d, normal), range);
+  *range *= setup.tint;
+  return value;
+}
+
+bool withinTolerance(float got, float expected, float range) {
+  return std::abs(got - expected) <= kRelativeRounding * (1.0f + std::abs(expected)) + kTexelRangeFraction * range;
+}
+
 ImageRGB renderNone(const scene::Scene& scene, const ImageRGB& envmap, const scene::Camera& camera,
                     int mirror_mode = shared::kMirrorAll) {
   render::RenderSettings settings;
@@ -76,31 +101,18 @@ TEST(RenderOracle, BackgroundAndFlatMirrorMatchCpuLookup) {
 
   int mirror_pixels = 0, background_pixels = 0, failures = 0;
   std::vector<float> errors;
-  for (int y = 0; y < kHeight; ++y)
-    for (int x = 0; x < kWidth; ++x) {
-      PixelClass kind = classify(frame, x, y);
-      if (kind == PixelClass::kEdge) continue;
-      glm::vec3 d = render::cameraRay(frame, x + 0.5f, y + 0.5f, kWidth, kHeight);
-      glm::vec3 range, expected;
-      if (kind == PixelClass::kMirror) {
-        ++mirror_pixels;
-        expected = setup.tint * sampleEquirectCpu(envmap, glm::reflect(d, glm::vec3(0, 1, 0)), &range);
-        range *= setup.tint;
-      } else {
-        ++background_pixels;
-        expected = sampleEquirectCpu(envmap, d, &range);
-      }
-      const float* got = image.at(x, y);
-      for (int c = 0; c < 3; ++c) {
-        float error = std::abs(got[c] - expected[c]);
-        errors.push_back(error / (1.0f + std::abs(expected[c])));
-        if (error > kRelativeRounding * (1.0f + std::abs(expected[c])) + kTexelRangeFraction * range[c]) {
-          if (++failures <= 5)
-            ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": GPU " << got[c] << ", CPU "
-                          << expected[c] << " (texel spread " << range[c] << ")";
-        }
-      }
+  forEachUnambiguousPixel(frame, [&](int x, int y, glm::vec3 d, bool on_floor) {
+    glm::vec3 range;
+    const glm::vec3 expected = expectedRadiance(setup, envmap, d, on_floor, glm::vec3(0, 1, 0), &range);
+    ++(on_floor ? mirror_pixels : background_pixels);
+    const float* got = image.at(x, y);
+    for (int c = 0; c < 3; ++c) {
+      errors.push_back(std::abs(got[c] - expected[c]) / (1.0f + std::abs(expected[c])));
+      if (!withinTolerance(got[c], expected[c], range[c]) && ++failures <= 5)
+        ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": GPU " << got[c] << ", CPU "
+                      << expected[c] << " (texel spread " << range[c] << ")";
     }
+  });
   EXPECT_EQ(failures, 0);
   EXPECT_GT(mirror_pixels, 3000) << "the floor should cover a good part of the image";
   EXPECT_GT(background_pixels, 3000);
@@ -120,27 +132,16 @@ TEST(RenderOracle, BackFacesAreCulledUnlessDoubleSided) {
     setup.scene.materials[0].double_sided = double_sided;
     ImageRGB image = renderNone(setup.scene, envmap, setup.camera);
     int floor_pixels = 0, failures = 0;
-    for (int y = 0; y < kHeight; ++y)
-      for (int x = 0; x < kWidth; ++x) {
-        PixelClass kind = classify(frame, x, y);
-        if (kind == PixelClass::kEdge) continue;
-        glm::vec3 d = render::cameraRay(frame, x + 0.5f, y + 0.5f, kWidth, kHeight);
-        glm::vec3 range, expected;
-        if (kind == PixelClass::kMirror && double_sided) {
-          expected = setup.tint * sampleEquirectCpu(envmap, glm::reflect(d, glm::vec3(0, -1, 0)), &range);
-          range *= setup.tint;
-        } else {
-          expected = sampleEquirectCpu(envmap, d, &range);
-        }
-        floor_pixels += kind == PixelClass::kMirror;
-        for (int c = 0; c < 3; ++c) {
-          float error = std::abs(image.at(x, y)[c] - expected[c]);
-          if (error > kRelativeRounding * (1.0f + std::abs(expected[c])) + kTexelRangeFraction * range[c] &&
-              ++failures <= 3)
-            ADD_FAILURE() << (double_sided ? "double" : "single") << "-sided, pixel (" << x << ", " << y
-                          << ") channel " << c << ": GPU " << image.at(x, y)[c] << ", CPU " << expected[c];
-        }
-      }
+    forEachUnambiguousPixel(frame, [&](int x, int y, glm::vec3 d, bool on_floor) {
+      glm::vec3 range;
+      const glm::vec3 expected =
+          expectedRadiance(setup, envmap, d, on_floor && double_sided, glm::vec3(0, -1, 0), &range);
+      floor_pixels += on_floor;
+      for (int c = 0; c < 3; ++c)
+        if (!withinTolerance(image.at(x, y)[c], expected[c], range[c]) && ++failures <= 3)
+          ADD_FAILURE() << (double_sided ? "double" : "single") << "-sided, pixel (" << x << ", " << y
+                        << ") channel " << c << ": GPU " << image.at(x, y)[c] << ", CPU " << expected[c];
+    });
     EXPECT_EQ(failures, 0) << (double_sided ? "double-sided" : "single-sided");
     EXPECT_GT(floor_pixels, 3000) << "the floor, seen from below, should cover a good part of the image";
   }
