@@ -77,9 +77,57 @@ int detailLevel(vec3 r, float radius) {
   return detail;
 }
 
-// The residual's mean over the parallelogram r + u dx + v dy, u, v in [-1/2, 1/2]: a grid of
-// taps whose spacing the detail level sets, each prefiltered one mip level finer than it.
-vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
+// A tap's equirect coordinates without its own atan and acos: the mapping's second-order series
+// about the parallelogram's centre r (docs/method.md "Full frequency"). For a tangent offset
+// a e_theta + b e_phi, normalize(r + offset) lies at
+//   theta' = theta + a + (b^2 / 2) cot(theta),  phi' = phi + b / sin(theta) - a b cos(theta) / sin^2(theta)
+// to within kSeriesError * radius^3 / sin^2(theta) of arc, radius bounding the offset (the factor
+// is 1/3 at the equator, from atan's cubic term; measured at most 0.34 over random
+// parallelograms). Where that bound exceeds kMaxTapShift of the tap spacing (near a pole, very
+// wide footprints) the series pipeline hands the pixel to the exact one, a second pipeline of
+// this shader. Not a branch inside the tap loop: on llvmpipe both sides of a divergent branch
+// run, and a second tap loop in the same shader made the series loop as slow as the exact one.
+layout(constant_id = 0) const bool kExactTaps = false;
+const float kSeriesError = 0.34;
+// A quarter of the spacing: against SSAA 16x16 of the full envmap the hybrid's interior RMSE
+// moved by -4.7 to +0.1 % on the benchmark scenes against exact taps (docs/method.md).
+const float kMaxTapShift = 0.25;
+
+struct TapSeries {
+  vec2 uv;            // r's own coordinates
+  vec2 a_of, b_of;    // a = u a_of.x + v a_of.y, b = u b_of.x + v b_of.y for the tap at (u, v)
+  float u_b, u_ab;    // u' = uv.x + b (u_b + a u_ab)
+  float v_a, v_bb;    // v' = uv.y + a v_a + b^2 v_bb
+};
+
+TapSeries tapSeries(vec3 r, vec3 dx, vec3 dy) {
+  TapSeries t;
+  t.uv = equirectUv(r);
+  float s = max(sqrt(max(1.0 - r.y * r.y, 0.0)), 1e-6);
+  vec3 e_theta = vec3(r.y * r.x / s, -s, r.y * r.z / s), e_phi = vec3(-r.z / s, 0.0, r.x / s);
+  t.a_of = vec2(dot(dx, e_theta), dot(dy, e_theta));
+  t.b_of = vec2(dot(dx, e_phi), dot(dy, e_phi));
+  t.u_b = 1.0 / (2.0 * kPi * s);
+  t.u_ab = -r.y / (2.0 * kPi * s * s);
+  t.v_a = 1.0 / kPi;
+  t.v_bb = 0.5 * r.y / (kPi * s);
+  return t;
+}
+
+vec2 tapUv(vec3 r, vec3 dx, vec3 dy, TapSeries t, float u, float v) {
+  if (kExactTaps) return equirectUv(normalize(r + u * dx + v * dy));
+  float a = u * t.a_of.x + v * t.a_of.y, b = u * t.b_of.x + v * t.b_of.y;
+  return t.uv + vec2(b * (t.u_b + a * t.u_ab), a * t.v_a + b * b * t.v_bb);
+}
+
+// How the parallelogram r + u dx + v dy, u, v in [-1/2, 1/2], is integrated: an nx x ny grid of
+// taps whose spacing (radians) the detail level sets, each prefiltered by mip level `lod`.
+struct TapPlan {
+  int nx, ny;
+  float spacing, lod;
+};
+
+TapPlan planTaps(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
   float texel = push.map.x;
   float length_x = length(dx), length_y = length(dy);
   // The taps lie within atan(|dx|/2 + |dy|/2) of r (dr/dx and dr/dy are tangent to the unit r).
@@ -87,46 +135,91 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
   bool bright = detail == kResidualBrightDetail;
   float cell = bright ? texel / kBrightTapsPerTexel : texel * exp2(float(detail));
   int max_taps = (bright ? kMaxBrightTapsPerAxis : kMaxTapsPerAxis) / cap_divisor;
-  int nx = clamp(int(ceil(length_x / cell)), 1, max_taps);
-  int ny = clamp(int(ceil(length_y / cell)), 1, max_taps);
-  float spacing = max(length_x / float(nx), length_y / float(ny));
+  TapPlan plan;
+  plan.nx = clamp(int(ceil(length_x / cell)), 1, max_taps);
+  plan.ny = clamp(int(ceil(length_y / cell)), 1, max_taps);
+  plan.spacing = max(length_x / float(plan.nx), length_y / float(plan.ny));
   // One level finer than the spacing: a bilinear tap blurs over about two texels, so this keeps
   // the prefilter within the tap's own cell. The sampler reads the level nearest to it rather
   // than blending two (residual_pass.cpp says what that saves). Below 0 it clamps to level 0.
-  float lod = clamp(log2(max(spacing / texel, 1e-8)) - 1.0, 0.0, push.map.y);
+  plan.lod = clamp(log2(max(plan.spacing / texel, 1e-8)) - 1.0, 0.0, push.map.y);
+  return plan;
+}
+
+// Whether the series places every tap of the plan within kMaxTapShift of its spacing.
+bool seriesHolds(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
+  if (push.footprint.y != 0) return false;
+  float radius = 0.5 * (length(dx) + length(dy));
+  return kSeriesError * radius * radius * radius <= kMaxTapShift * plan.spacing * max(1.0 - r.y * r.y, 0.0);
+}
+
+// The residual's mean over the parallelogram: the midpoint rule of the prefiltered map.
+vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
+  TapSeries series = tapSeries(r, dx, dy);
   vec3 sum = vec3(0.0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      float u = (float(i) + 0.5) / float(nx) - 0.5, v = (float(j) + 0.5) / float(ny) - 0.5;
-      sum += textureLod(residual, equirectUv(normalize(r + u * dx + v * dy)), lod).rgb;
+  for (int j = 0; j < plan.ny; ++j)
+    for (int i = 0; i < plan.nx; ++i) {
+      float u = (float(i) + 0.5) / float(plan.nx) - 0.5, v = (float(j) + 0.5) / float(plan.ny) - 0.5;
+      sum += textureLod(residual, tapUv(r, dx, dy, series, u, v), plan.lod).rgb;
     }
-  return sum / float(nx * ny);
+  return sum / float(plan.nx * plan.ny);
 }
 
 // With the 2x G-buffer the pixel box is four half-pixel boxes, each through its own Jacobian:
 // piecewise linear where one parallelogram is linear, so the footprint bends with the reflection
 // (a rim, a tight curve). The samples off the pixel's surface are left out, as in the kernel's
-// moment match; with none on it, the pixel's own parallelogram.
-vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy) {
-  vec3 sum = vec3(0.0);
+// moment match; with none on it, the pixel's own parallelogram. `holds` is false when the
+// series pipeline must leave the pixel to the exact one.
+vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
+  holds = true;
   int count = 0;
   for (int s = 0; s < 4; ++s) {
     ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
     vec4 centre = imageLoad(fine_centre, fine_pixel);
     if (centre.w == 0.0) continue;
-    sum += parallelogramMean(centre.xyz, imageLoad(fine_dx, fine_pixel).xyz, imageLoad(fine_dy, fine_pixel).xyz, 2);
+    vec3 fine_r = centre.xyz, fine_x = imageLoad(fine_dx, fine_pixel).xyz, fine_y = imageLoad(fine_dy, fine_pixel).xyz;
+    holds = holds && (kExactTaps || seriesHolds(fine_r, fine_x, fine_y, planTaps(fine_r, fine_x, fine_y, 2)));
     ++count;
   }
-  return count == 0 ? parallelogramMean(r, dx, dy, 1) : sum / float(count);
+  if (count == 0) {
+    TapPlan plan = planTaps(r, dx, dy, 1);
+    holds = kExactTaps || seriesHolds(r, dx, dy, plan);
+    return holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
+  }
+  if (!holds) return vec3(0.0);
+  vec3 sum = vec3(0.0);
+  for (int s = 0; s < 4; ++s) {
+    ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
+    vec4 centre = imageLoad(fine_centre, fine_pixel);
+    if (centre.w == 0.0) continue;
+    vec3 fine_r = centre.xyz, fine_x = imageLoad(fine_dx, fine_pixel).xyz, fine_y = imageLoad(fine_dy, fine_pixel).xyz;
+    sum += parallelogramMean(fine_r, fine_x, fine_y, planTaps(fine_r, fine_x, fine_y, 2));
+  }
+  return sum / float(count);
 }
 
+// Two pipelines of this shader run one after the other: the series one over the mirror list,
+// which appends the pixels the series cannot place to kResidualExactList, then the exact one over
+// that list.
 void main() {
   ivec2 pixel;
-  if (!listedPixel(kMirrorList, push.footprint.zw, pixel)) return;
+  if (!listedPixel(kExactTaps ? kResidualExactList : kMirrorList, push.footprint.zw, pixel)) return;
   vec3 r = imageLoad(kernel_axis, pixel).xyz;
   if (r == vec3(0.0)) return;  // no footprint (the curvature pass found none)
   vec3 dx = imageLoad(reflection_dx, pixel).xyz, dy = imageLoad(reflection_dy, pixel).xyz;
-  vec3 mean = push.footprint.x == 2 ? halfPixelMean(pixel, r, dx, dy) : parallelogramMean(r, dx, dy, 1);
+  vec3 mean;
+  bool holds;
+  if (push.footprint.x == 2) {
+    mean = halfPixelMean(pixel, r, dx, dy, holds);
+  } else {
+    TapPlan plan = planTaps(r, dx, dy, 1);
+    holds = kExactTaps || seriesHolds(r, dx, dy, plan);
+    mean = holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
+  }
+  if (!holds) {
+    appendPixel(kResidualExactList, pixel, push.footprint.zw);
+    return;
+  }
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
   imageStore(out_color, pixel, vec4(imageLoad(out_color, pixel).rgb + albedo * mean, 1.0));
 }

@@ -46,11 +46,15 @@ ISD_CONST(int, kBindingShadeLists, 6);  // PixelLists: mirror pixels are appende
 //   uint pixels[kMaxPixelLists * W * H]
 // Appending pixel number n adds a workgroup when n is a multiple of kListGroupSize, so x is
 // always ceil(count / kListGroupSize). List 0: mirror pixels (from the shading pass, read by the
-// curvature pass); list kFirstPathList + path: the pixels of each adaptive ISD path.
+// curvature pass); list kFirstPathList + path: the pixels of each adaptive ISD path;
+// kResidualExactList: the residual pass's exactly mapped pixels.
 ISD_CONST(int, kMaxPixelLists, 12);
 ISD_CONST(int, kListGroupSize, 64);  // = kTileSize * kTileSize, the invocations of one workgroup
 ISD_CONST(int, kMirrorList, 0);
 ISD_CONST(int, kFirstPathList, 1);
+// The residual pass's pixels whose taps its series cannot place (shaders/residual.comp); the
+// adaptive paths' lists end before it.
+ISD_CONST(int, kResidualExactList, 11);
 
 // Descriptor bindings of the curvature pass (set 0).
 ISD_CONST(int, kBindingCurvatureUniforms, 0);
@@ -197,7 +201,8 @@ ISD_STRUCT(ResidualPush) {
   // x = angle of one level-0 texel row, pi / height (radians); y = the last mip level;
   // z, w = level 0's width and height (texels)
   vec4 map;
-  // x = footprint scale: 1, the pixel's parallelogram; 2, its four half-pixel ones; y unused;
+  // x = footprint scale: 1, the pixel's parallelogram; 2, its four half-pixel ones; y = 1: every
+  // pixel to the exact-tap pipeline (shaders/residual.comp; for checking the series);
   // z, w = the frame's width and height (the mirror list's pixel indices)
   ivec4 footprint;
 };

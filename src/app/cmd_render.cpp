@@ -332,6 +332,9 @@ int runRender(const Words& words) {
                 median.isd_paths.table, median.isd_paths.delta, median.isd_paths.clamped_top);
   if (settings.isd && !settings.adaptive_paths && !settings.residual) printIsdWork(*settings.isd, median);
   if (settings.adaptive_paths) std::printf("%s\n", render::adaptiveStatistics(*settings.adaptive_paths, median).c_str());
+  if (settings.isd && settings.residual && request.method == render::Method::kIsd)
+    std::printf("residual taps: %u of %u mirror pixels mapped exactly (near a pole or very wide), the rest by the series\n",
+                median.residual_exact_pixels, median.mirror_pixels);
   if (exr_path) std::printf("wrote %s\n", exr_path->string().c_str());
   if (png_path) std::printf("wrote %s\n", png_path->string().c_str());
   return 0;

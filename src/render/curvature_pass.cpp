@@ -35,7 +35,7 @@ CurvaturePass::CurvaturePass(gpu::Context& context, const GbufferPass& gbuffer, 
   std::vector<uint32_t> path_of_cell{0};
   if (paths) {
     for (uint32_t path : paths->path)
-      if (shared::kFirstPathList + path >= static_cast<uint32_t>(shared::kMaxPixelLists))
+      if (shared::kFirstPathList + path >= static_cast<uint32_t>(shared::kResidualExactList))
         throw Error(ExitCode::kInternal, "adaptive path " + std::to_string(path) + " has no pixel list");
     path_of_cell = paths->path;
     push_.paths = glm::ivec4(1, paths->params.sigma_count, paths->params.aspect_count, 0);

@@ -64,7 +64,8 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   if (settings.cubemap) cubemap_ = std::make_unique<CubemapPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.cubemap);
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
   if (settings.isd && settings.residual)
-    residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.residual);
+    residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.residual,
+                                               settings.residual_exact_taps);
 }
 
 void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {
@@ -241,7 +242,8 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
       }
       const auto counts = lists_->counts();
       local.mirror_pixels = counts[shared::kMirrorList];
-      for (int path = 0; path + shared::kFirstPathList < shared::kMaxPixelLists; ++path)
+      local.residual_exact_pixels = counts[shared::kResidualExactList];
+      for (int path = 0; path + shared::kFirstPathList < shared::kResidualExactList; ++path)
         local.path_pixels[path] = counts[shared::kFirstPathList + path];
     }
     local.frame_ms = local.gbuffer_ms + local.footprint_gbuffer_ms + local.shade_ms + local.curvature_ms + local.isd_ms;

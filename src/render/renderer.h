@@ -55,6 +55,7 @@ struct RenderSettings {
   // Full-frequency hybrid: with `isd`, the residual E - E_L (equirect, render/residual_pass.h),
   // integrated over each pixel's footprint and added to ISD's result.
   std::optional<ResidualMap> residual;
+  bool residual_exact_taps = false;  // map every residual tap exactly (to check the series; slower)
   bool fxaa = false;            // build the tonemap + FXAA passes (FrameRequest::fxaa)
   // Where the footprint comes from (isd, cubemap): 1, the frame's G-buffer; 2, a second G-buffer at
   // twice the resolution, four samples per pixel (curvature.comp, docs/method.md).
@@ -88,6 +89,7 @@ struct FrameTimings {
   std::array<uint32_t, shared::kMaxPixelLists> path_pixels{};
   std::array<double, shared::kMaxPixelLists> path_ms{};
   uint32_t mirror_pixels = 0;  // isd, cubemap: the listed mirror pixels
+  uint32_t residual_exact_pixels = 0;  // the residual pass's pixels whose taps were mapped exactly
 };
 
 constexpr int kMaxSsaa = 32;

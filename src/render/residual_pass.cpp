@@ -54,7 +54,8 @@ ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresh
 }
 
 ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-                           const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual)
+                           const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual,
+                           bool exact_taps_only)
     : width_(output.width()), height_(output.height()), lists_(lists) {
   const std::vector<std::vector<float>>& levels = residual.levels;
   map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
@@ -73,7 +74,7 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
                         static_cast<float>(residual.height));
 
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, 0, static_cast<int>(width_),
+  push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, exact_taps_only ? 1 : 0, static_cast<int>(width_),
                                static_cast<int>(height_));
 
   const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
@@ -88,23 +89,29 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
       computeBinding(shared::kBindingResidualFineDy, storage),
       computeBinding(shared::kBindingResidualLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  pass_ = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush));
-  gpu::DescriptorSet& set = pass_.descriptors();
-  const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
-  set.writeImage(shared::kBindingResidualReflection, storage, curvature.kernelAxis().view(), general);
-  set.writeImage(shared::kBindingResidualDx, storage, curvature.reflectionDx().view(), general);
-  set.writeImage(shared::kBindingResidualDy, storage, curvature.reflectionDy().view(), general);
-  set.writeImage(shared::kBindingResidualAlbedo, storage, gbuffer.albedo().view(), general);
-  set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
-                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
-  set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
-  set.writeBuffer(shared::kBindingResidualLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists.buffer().get(),
-                  lists.buffer().size());
-  // At 1x the shader reads no half-pixel kernels; the frame's dr/dx image stands in for them.
-  const gpu::Image& stand_in = curvature.reflectionDx();
-  set.writeImage(shared::kBindingResidualFineCentre, storage, (curvature.fineCentre() ? *curvature.fineCentre() : stand_in).view(), general);
-  set.writeImage(shared::kBindingResidualFineDx, storage, (curvature.fineDx() ? *curvature.fineDx() : stand_in).view(), general);
-  set.writeImage(shared::kBindingResidualFineDy, storage, (curvature.fineDy() ? *curvature.fineDy() : stand_in).view(), general);
+  // Two pipelines of one shader (shaders/residual.comp, kExactTaps): the series one, the exact one.
+  const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+  for (VkBool32 exact = VK_FALSE; exact <= VK_TRUE; ++exact) {
+    const VkSpecializationInfo specialization{1, &entry, sizeof(exact), &exact};
+    ComputePass& pass = stages_[exact];
+    pass = ComputePass(context, kSpirv_residual_comp, bindings, sizeof(shared::ResidualPush), &specialization);
+    gpu::DescriptorSet& set = pass.descriptors();
+    const VkImageLayout general = VK_IMAGE_LAYOUT_GENERAL;
+    set.writeImage(shared::kBindingResidualReflection, storage, curvature.kernelAxis().view(), general);
+    set.writeImage(shared::kBindingResidualDx, storage, curvature.reflectionDx().view(), general);
+    set.writeImage(shared::kBindingResidualDy, storage, curvature.reflectionDy().view(), general);
+    set.writeImage(shared::kBindingResidualAlbedo, storage, gbuffer.albedo().view(), general);
+    set.writeImage(shared::kBindingResidualMap, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, map_.view(),
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, sampler_.get());
+    set.writeImage(shared::kBindingResidualOutput, storage, output.view(), general);
+    set.writeBuffer(shared::kBindingResidualLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lists.buffer().get(),
+                    lists.buffer().size());
+    // At 1x the shader reads no half-pixel kernels; the frame's dr/dx image stands in for them.
+    const gpu::Image& stand_in = curvature.reflectionDx();
+    set.writeImage(shared::kBindingResidualFineCentre, storage, (curvature.fineCentre() ? *curvature.fineCentre() : stand_in).view(), general);
+    set.writeImage(shared::kBindingResidualFineDx, storage, (curvature.fineDx() ? *curvature.fineDx() : stand_in).view(), general);
+    set.writeImage(shared::kBindingResidualFineDy, storage, (curvature.fineDy() ? *curvature.fineDy() : stand_in).view(), general);
+  }
 }
 
 void ResidualPass::record(VkCommandBuffer cmd) const {
@@ -112,8 +119,13 @@ void ResidualPass::record(VkCommandBuffer cmd) const {
   // A frame-sized dispatch whose invocations all returned at once still took 40-50 ms on the
   // Suzanne scene (4 ms over the list), and the pass took 20-38 % longer on the benchmark scenes
   // (images bit-identical; docs/method.md "Full frequency").
-  pass_.recordIndirect(cmd, std::as_bytes(std::span(&push_, 1)), lists_.buffer().get(),
-                       PixelLists::recordOffset(shared::kMirrorList));
+  // The exact pipeline reads the list the series one appended to.
+  const auto push = std::as_bytes(std::span(&push_, 1));
+  const int lists[2] = {shared::kMirrorList, shared::kResidualExactList};
+  for (size_t stage = 0; stage < stages_.size(); ++stage) {
+    if (stage > 0) PixelLists::recordAppendBarrier(cmd);
+    stages_[stage].recordIndirect(cmd, push, lists_.buffer().get(), PixelLists::recordOffset(lists[stage]));
+  }
 }
 
 }  // namespace isd::render

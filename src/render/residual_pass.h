@@ -2,6 +2,7 @@
 // equirect texture, integrated over each mirror pixel's footprint box and added to the ISD result.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/image.h"
@@ -34,7 +35,8 @@ ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresh
 class ResidualPass {
  public:
   ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
-               const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual);
+               const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual,
+               bool exact_taps_only = false);
   void record(VkCommandBuffer cmd) const;
 
  private:
@@ -43,7 +45,9 @@ class ResidualPass {
   shared::ResidualPush push_{};
   gpu::Image map_;
   gpu::DeviceHandle<VkSampler> sampler_;
-  ComputePass pass_;
+  // The two pipelines of shaders/residual.comp (kExactTaps): taps placed by the series, over the
+  // mirror list, appending what it cannot place to the exact one's list.
+  std::array<ComputePass, 2> stages_;
 };
 
 }  // namespace isd::render

@@ -155,6 +155,46 @@ TEST(Hybrid, TwoTimesFootprintBeatsSupersampling4x4OnTheDefaultScene) {
   EXPECT_LT(two.rmse_linear, 0.6 * s4.rmse_linear);
 }
 
+// The residual pass places most taps by a second-order series of the equirect mapping about the
+// footprint's centre, and hands the pixels where that would move a tap by more than a quarter of
+// the tap spacing (near a pole, very wide footprints) to a pipeline that maps each tap exactly
+// (shaders/residual.comp). On a mirror sphere, whose reflections reach both poles and whose rim
+// has the widest footprints, under an envmap of sharp edges, the series image must match the one
+// with every tap mapped exactly to within 1.2% of the detail the residual adds (measured 0.71% with
+// the 1x footprint, 0.24% with 2x; the first-order series alone gives 5.7% and 2.0%), and both
+// pipelines must run.
+TEST(Hybrid, SeriesTapsMatchExactTaps) {
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 48, 96, glm::vec3(1.0f));
+  const ImageRGB envmap = makeTestEnvmap(512);
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.4f, 3.5f);
+  camera.target = glm::vec3(0.0f);
+  const int width = 96, height = 72;
+  const render::CameraFrame frame = render::makeCameraFrame(camera, width, height, 0.01f);
+  for (int scale = 1; scale <= 2; ++scale) {
+    FullMode mode = fullModeRenderer(sphere, envmap, width, height, "on", sh::kDefaultWindow, scale);
+    render::FrameTimings series_timings, exact_timings;
+    const ImageRGB series = mode.renderer->render(frame, {render::Method::kIsd, 1}, &series_timings);
+    const render::KernelImages kernel = mode.renderer->readKernelImages();
+    render::RenderSettings settings = mode.settings;
+    settings.residual_exact_taps = true;
+    const ImageRGB exact = render::Renderer(sharedContext(), sphere, envmap, settings)
+                               .render(frame, {render::Method::kIsd, 1}, &exact_timings);
+    settings.residual.reset();
+    const ImageRGB sh_only = render::Renderer(sharedContext(), sphere, envmap, settings).render(frame, {render::Method::kIsd, 1});
+    const double difference = rmsOverMirror(series, exact, kernel);
+    const double detail = rmsOverMirror(exact, sh_only, kernel);
+    std::printf("%dx footprint: series against exact taps RMS %.5f, the residual's detail %.5f (%.2f%%); "
+                "%u of %u mirror pixels mapped exactly\n", scale, difference, detail, 100.0 * difference / detail,
+                series_timings.residual_exact_pixels, series_timings.mirror_pixels);
+    ASSERT_GT(detail, 0.05);
+    EXPECT_LT(difference, 0.012 * detail);
+    EXPECT_GT(series_timings.residual_exact_pixels, 0u);
+    EXPECT_LT(series_timings.residual_exact_pixels, series_timings.mirror_pixels / 2);
+    EXPECT_EQ(exact_timings.residual_exact_pixels, exact_timings.mirror_pixels);
+  }
+}
+
 // E_L of a constant is the constant (the projection is exact for it) and the residual is zero.
 TEST(Hybrid, ConstantEnvmapIsReturnedUnchanged) {
   const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 48, 96, glm::vec3(0.8f, 0.6f, 0.4f));
