@@ -171,14 +171,21 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
 // moment match; with none on it, the pixel's own parallelogram. `holds` is false when the
 // series pipeline must leave the pixel to the exact one.
 vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
-  holds = true;
+  // Each half-pixel box planned once: planning reads the detail levels, and the series check and
+  // the integration both need the plan.
+  vec3 centres[4], xs[4], ys[4];
+  TapPlan plans[4];
   int count = 0;
+  holds = true;
   for (int s = 0; s < 4; ++s) {
     ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
     vec4 centre = imageLoad(fine_centre, fine_pixel);
     if (centre.w == 0.0) continue;
-    vec3 fine_r = centre.xyz, fine_x = imageLoad(fine_dx, fine_pixel).xyz, fine_y = imageLoad(fine_dy, fine_pixel).xyz;
-    holds = holds && (kExactTaps || seriesHolds(fine_r, fine_x, fine_y, planTaps(fine_r, fine_x, fine_y, 2)));
+    centres[count] = centre.xyz;
+    xs[count] = imageLoad(fine_dx, fine_pixel).xyz;
+    ys[count] = imageLoad(fine_dy, fine_pixel).xyz;
+    plans[count] = planTaps(centres[count], xs[count], ys[count], 2);
+    holds = holds && (kExactTaps || seriesHolds(centres[count], xs[count], ys[count], plans[count]));
     ++count;
   }
   if (count == 0) {
@@ -188,13 +195,7 @@ vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
   }
   if (!holds) return vec3(0.0);
   vec3 sum = vec3(0.0);
-  for (int s = 0; s < 4; ++s) {
-    ivec2 fine_pixel = 2 * pixel + ivec2(s & 1, s >> 1);
-    vec4 centre = imageLoad(fine_centre, fine_pixel);
-    if (centre.w == 0.0) continue;
-    vec3 fine_r = centre.xyz, fine_x = imageLoad(fine_dx, fine_pixel).xyz, fine_y = imageLoad(fine_dy, fine_pixel).xyz;
-    sum += parallelogramMean(fine_r, fine_x, fine_y, planTaps(fine_r, fine_x, fine_y, 2));
-  }
+  for (int k = 0; k < count; ++k) sum += parallelogramMean(centres[k], xs[k], ys[k], plans[k]);
   return sum / float(count);
 }
 
