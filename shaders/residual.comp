@@ -86,7 +86,8 @@ int detailLevel(vec3 r, float radius) {
 // parallelograms). Where that bound exceeds kMaxTapShift of the tap spacing (near a pole, very
 // wide footprints) the series pipeline hands the pixel to the exact one, a second pipeline of
 // this shader. Not a branch inside the tap loop: on llvmpipe both sides of a divergent branch
-// run, and a second tap loop in the same shader made the series loop as slow as the exact one.
+// run; and not a second tap loop in this shader either, which measured slower than the second
+// pipeline for the same pixels.
 layout(constant_id = 0) const bool kExactTaps = false;
 const float kSeriesError = 0.34;
 // A quarter of the spacing: against SSAA 16x16 of the full envmap the hybrid's interior RMSE
