@@ -44,6 +44,7 @@ TEST(DerivedCache, BlobRoundTripAndEveryCorruptionIsAMiss) {
     EXPECT_FALSE(readCacheBlob(path, "kind-a")) << cut;
   }
   std::vector<uint8_t> flipped = good;
+  ASSERT_GT(flipped.size(), payload.size());  // header and payload (and tells GCC back() exists)
   flipped.back() ^= 0x40;  // a payload bit: the checksum catches it
   writeBytes(path, flipped);
   EXPECT_FALSE(readCacheBlob(path, "kind-a"));
