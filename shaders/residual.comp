@@ -147,8 +147,11 @@ TapPlan planTaps(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
   return plan;
 }
 
-// Whether the series places every tap of the plan within kMaxTapShift of its spacing.
-bool seriesHolds(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
+// Whether this pipeline integrates the parallelogram: the exact one always; the series one where
+// the series places every tap of the plan within kMaxTapShift of its spacing (and never when the
+// push constant sends every pixel to the exact one).
+bool placesTaps(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
+  if (kExactTaps) return true;
   if (push.footprint.y != 0) return false;
   float radius = 0.5 * (length(dx) + length(dy));
   return kSeriesError * radius * radius * radius <= kMaxTapShift * plan.spacing * max(1.0 - r.y * r.y, 0.0);
@@ -186,12 +189,12 @@ vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
     xs[count] = imageLoad(fine_dx, fine_pixel).xyz;
     ys[count] = imageLoad(fine_dy, fine_pixel).xyz;
     plans[count] = planTaps(centres[count], xs[count], ys[count], 2);
-    holds = holds && (kExactTaps || seriesHolds(centres[count], xs[count], ys[count], plans[count]));
+    holds = holds && placesTaps(centres[count], xs[count], ys[count], plans[count]);
     ++count;
   }
   if (count == 0) {
     TapPlan plan = planTaps(r, dx, dy, 1);
-    holds = kExactTaps || seriesHolds(r, dx, dy, plan);
+    holds = placesTaps(r, dx, dy, plan);
     return holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
   }
   if (!holds) return vec3(0.0);
@@ -215,7 +218,7 @@ void main() {
     mean = halfPixelMean(pixel, r, dx, dy, holds);
   } else {
     TapPlan plan = planTaps(r, dx, dy, 1);
-    holds = kExactTaps || seriesHolds(r, dx, dy, plan);
+    holds = placesTaps(r, dx, dy, plan);
     mean = holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
   }
   if (!holds) {
