@@ -17,13 +17,24 @@ are not tangent to it. With the radial part q of the offset divided out to secon
 offset t (1 - q)) the factor, with rho the block's own and theta the block centre's, stays near
 the whole parallelogram's; without it the error is of order rho_pixel rho_block^2.
 
-Run: build/bench-venv/bin/python bench/series_bound.py [--trials N]  (numpy; a few seconds)
+Run: build/bench-venv/bin/python bench/series_bound.py [--trials N] [--no-blocks]  (numpy; ~15 s);
+ctest runs it as SeriesBound with --no-blocks, which reads kSeriesError from the shader.
 """
 import argparse
+import os
+import re
 
 import numpy as np
 
-SHADER_SERIES_ERROR = 0.34  # kSeriesError in shaders/residual.comp
+SHADER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "shaders", "residual.comp")
+
+
+def shader_series_error():
+    """kSeriesError as shaders/residual.comp declares it."""
+    found = re.search(r"const float kSeriesError = ([0-9.]+);", open(SHADER).read())
+    if not found:
+        raise SystemExit(f"{SHADER}: no `const float kSeriesError = ...;` to check")
+    return float(found.group(1))
 
 
 def coordinates(d):
@@ -77,19 +88,22 @@ def factors(rng, trials, blocks, radial_correction):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=10000)
+    parser.add_argument("--no-blocks", dest="blocks", action="store_false", help="only the shader's own bound (ctest)")
     args = parser.parse_args()
     rng = np.random.default_rng(1)
+    bound = shader_series_error()
+
     def worst(rows, wide):
         chosen = rows[rows[:, 0] > 0.2] if wide else rows[rows[:, 0] <= 0.2]
         return chosen[:, 1].max()
     whole = factors(rng, args.trials, 1, True)
     print(f"whole parallelogram about r: worst arc error {worst(whole, False):.3f} rho^3 / sin^2 theta for rho "
-          f"<= 0.2 rad (shader's kSeriesError {SHADER_SERIES_ERROR}), {worst(whole, True):.3f} above")
-    for correction in (True, False):
+          f"<= 0.2 rad (shader's kSeriesError {bound}), {worst(whole, True):.3f} above")
+    for correction in (True, False) if args.blocks else ():
         rows = factors(rng, args.trials, 4, correction)
         print(f"blocks (2..4 a side) {'with' if correction else 'without'} the radial correction: "
               f"{worst(rows, False):.3f} for rho <= 0.2, {worst(rows, True):.3f} above")
-    return 0 if worst(whole, False) <= SHADER_SERIES_ERROR else 1
+    return 0 if worst(whole, False) <= bound else 1
 
 
 if __name__ == "__main__":

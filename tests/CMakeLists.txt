@@ -47,3 +47,9 @@ if(ISD_WITH_VULKAN AND EXISTS /usr/bin/python3)
   add_test(NAME BenchmarkQuick COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/benchmark.py --quick)
   set_tests_properties(BenchmarkQuick PROPERTIES TIMEOUT 600 ENVIRONMENT "ISD_VALIDATION=1;ISD_VALIDATION_FATAL=1")
 endif()
+# The residual pass's series bound (kSeriesError, read from shaders/residual.comp) against exact
+# equirect mapping of random footprints; needs only numpy.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME SeriesBound COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/bench/series_bound.py --no-blocks --trials 4000)
+  set_tests_properties(SeriesBound PROPERTIES TIMEOUT 120)
+endif()
