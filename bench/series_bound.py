@@ -38,7 +38,8 @@ def shader_series_error():
 
 
 def coordinates(d):
-    """(phi, theta) of directions d (any length), y up as in shaders/include/equirect.glsl."""
+    """(phi, theta) of directions d (any length), y up. phi's origin and sense differ from
+    shaders/include/equirect.glsl's; an arc error does not depend on them."""
     d = d / np.linalg.norm(d, axis=-1, keepdims=True)
     return np.arctan2(d[..., 2], d[..., 0]), np.arccos(np.clip(d[..., 1], -1.0, 1.0))
 
