@@ -96,7 +96,7 @@ def main():
 
     def worst(rows, wide):
         chosen = rows[rows[:, 0] > 0.2] if wide else rows[rows[:, 0] <= 0.2]
-        return chosen[:, 1].max()
+        return chosen[:, 1].max() if len(chosen) else float("nan")  # nan: no sample there (few --trials)
     whole = factors(rng, args.trials, 1, True)
     print(f"whole parallelogram about r: worst arc error {worst(whole, False):.3f} rho^3 / sin^2 theta for rho "
           f"<= 0.2 rad (shader's kSeriesError {bound}), {worst(whole, True):.3f} above")
