@@ -50,9 +50,10 @@ const int kMaxBrightTapsPerAxis = 16;
 // integrate the footprint as well as level-0 spacing would: they read that reconstruction, which
 // is the residual to within the budget at every texel of the footprint. The footprint lies within
 // `radius` of r, plus the level-0 texel the residual is interpolated over; the alpha is the
-// minimum over the texels of the level j that this box meets, 2 x 2 of them once 2^j is twice its
-// reach. The reach along u grows as 1 / sin(theta) towards the poles; a footprint over a pole
-// keeps level-0 spacing.
+// minimum over the texels of the level j that this box meets, at most 3 x 3 of them with 2^j the
+// reach. (With 2^j twice the reach, 2 x 2 texels, a light up to four reaches away made the
+// footprint bright: 10-25 % more taps for the same image, docs/method.md.) The reach along u
+// grows as 1 / sin(theta) towards the poles; a footprint over a pole keeps level-0 spacing.
 int detailLevel(vec3 r, float radius) {
   vec2 uv = equirectUv(r);
   float theta = uv.y * kPi;
@@ -62,7 +63,7 @@ int detailLevel(vec3 r, float radius) {
   vec2 level0 = push.map.zw;
   // In level-0 texels: 2 asin(..) / (2 pi) of the width along u, radius / pi of the height along v.
   vec2 reach = vec2(asin(half_turn), radius) / kPi * level0 + 1.0;
-  int level = int(ceil(log2(2.0 * max(reach.x, reach.y))));
+  int level = int(ceil(log2(max(reach.x, reach.y))));
   if (level > int(push.map.y)) return 0;
   // textureSize(sampler, lod) is wrong on lavapipe 22.3 (docs/method.md), so the size is computed.
   ivec2 size = max(ivec2(level0) >> level, ivec2(1));
