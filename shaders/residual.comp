@@ -52,7 +52,7 @@ const int kMaxBrightTapsPerAxis = 16;
 // `radius` of r, plus the level-0 texel the residual is interpolated over; the alpha is the
 // minimum over the texels of the level j that this box meets, at most 3 x 3 of them with 2^j the
 // reach. (With 2^j twice the reach, 2 x 2 texels, a light up to four reaches away made the
-// footprint bright: 10-25 % more taps for the same image, docs/method.md.) The reach along u
+// footprint bright: 11-33 % more taps for the same image, docs/method.md.) The reach along u
 // grows as 1 / sin(theta) towards the poles; a footprint over a pole keeps level-0 spacing.
 int detailLevel(vec3 r, float radius) {
   vec2 uv = equirectUv(r);

@@ -18,9 +18,9 @@ namespace isd::app {
 namespace {
 
 // Bright residual detail (render/residual_detail.h) is where level 1 misses level 0 by more than
-// this many mean radiances: on the default sky the sun and not the horizon (measured: 0.03 % of
-// the sphere against 2.9 % at 1x the mean). Swept on the benchmark's four scenes (docs/method.md):
-// from 10 to 40 interior RMSE moved by at most 0.3 % while the taps fell by 5-21 %; at 80 the
+// this many mean radiances: on the default sky the sun and not the horizon (measured at 10x: 0.03 %
+// of the sphere against 2.9 % at 1x the mean). Swept on the benchmark's four scenes (docs/method.md):
+// from 10 to 40 interior RMSE moved by at most 0.3 % while the taps fell by 5-22 %; at 80 the
 // teapot's rose by 5 %, so 40 sits a factor of two below where the denser taps start to matter.
 constexpr double kBrightDetailFactor = 40.0;
 
