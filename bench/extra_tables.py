@@ -11,6 +11,7 @@
 """
 import datetime
 import os
+import re
 import statistics
 
 DEGREE_METHODS = [("none", ["--method", "none"], 3), ("ssaa4", ["--method", "ssaa", "--ssaa", "4"], 1),
@@ -134,27 +135,40 @@ def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5, tag=""):
     rows = []
     for index, (name, scene_args, _) in enumerate(scenes):
         ms = {label: [] for label, _ in RATIO_METHODS}
+        residual_ms = []  # the 1x hybrid's residual pass (fence-timed), median over its frames
         for r in range(rounds):
             print(f"hybrid against SH-only: {name}, round {r + 1}/{rounds}", flush=True)
             for label, args in RATIO_METHODS:
-                ms[label].append(render(f"{tag}ratio{index}_{label}", scene_args, args, frames, width, height)[2])
-        rows.append(dict(scene=name, ms=ms))
+                _, _, frame_ms, text = render(f"{tag}ratio{index}_{label}", scene_args, args, frames, width, height)
+                ms[label].append(frame_ms)
+                if label == "hybrid":
+                    residual_ms.append(float(re.search(r"incl\. residual ([0-9.]+)", text).group(1)))
+        rows.append(dict(scene=name, ms=ms, residual_ms=residual_ms))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, frames=frames, rows=rows)
 
 
 def hybrid_ratio_lines(ratio, heading="## The hybrid's time against SH-only ISD (interleaved rounds)"):
+    within = all("residual_ms" in row for row in ratio["rows"])  # runs before session 19 did not keep it
     lines = [heading, "",
              f"Measured {ratio['date']} at {ratio['width']}x{ratio['height']}: per scene, {ratio['rounds']} rounds of "
              "SH-only ISD (`--method isd --env-mode sh`), the hybrid (`--env-mode full`) and the 2x hybrid "
              f"(`--footprint 2x`), one after the other, {ratio['frames']} frames each; the columns are medians over "
              "the rounds of each render's median frame, and the range is that of the rounds' own ratios. Issue 7 "
-             "asks for the hybrid within 1.5x of SH-only ISD.", "",
-             "| scene | SH-only ISD ms | hybrid ms | hybrid / SH-only | rounds' range | hybrid 2x ms | 2x / SH-only |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+             "asks for the hybrid within 1.5x of SH-only ISD."
+             + (" The last two columns take both sides from the same renders: the hybrid's frame over that frame "
+                "less its residual pass (fence-timed), which is the SH-only work of the frame, so the machine's "
+                "drift between two renders drops out." if within else ""), "",
+             "| scene | SH-only ISD ms | hybrid ms | hybrid / SH-only | rounds' range | hybrid 2x ms | 2x / SH-only |"
+             + (" within the hybrid's frames | its rounds' range |" if within else ""),
+             "|---|---:|---:|---:|---:|---:|---:|" + ("---:|---:|" if within else "")]
     for row in ratio["rows"]:
         ms = row["ms"]
         sh, hybrid, two = (statistics.median(ms[k]) for k in ("sh", "hybrid", "hybrid-2x"))
         rounds = [h / s for h, s in zip(ms["hybrid"], ms["sh"])]
-        lines.append(f"| {row['scene']} | {sh:.1f} | {hybrid:.1f} | {hybrid / sh:.2f} | "
-                     f"{min(rounds):.2f}-{max(rounds):.2f} | {two:.1f} | {two / sh:.2f} |")
+        line = (f"| {row['scene']} | {sh:.1f} | {hybrid:.1f} | {hybrid / sh:.2f} | "
+                f"{min(rounds):.2f}-{max(rounds):.2f} | {two:.1f} | {two / sh:.2f} |")
+        if within:
+            own = [h / (h - r) for h, r in zip(ms["hybrid"], row["residual_ms"])]
+            line += f" {statistics.median(own):.2f} | {min(own):.2f}-{max(own):.2f} |"
+        lines.append(line)
     return lines + [""]
