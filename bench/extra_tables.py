@@ -136,6 +136,7 @@ def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5, tag=""):
     for index, (name, scene_args, _) in enumerate(scenes):
         ms = {label: [] for label, _ in RATIO_METHODS}
         residual_ms = []  # the 1x hybrid's residual pass (fence-timed), median over its frames
+        small_ms = []  # SH-only ISD's delta and cubature passes, which the hybrid leaves to its residual pass
         for r in range(rounds):
             print(f"hybrid against SH-only: {name}, round {r + 1}/{rounds}", flush=True)
             for label, args in RATIO_METHODS:
@@ -143,12 +144,16 @@ def run_hybrid_ratio(render, scenes, width, height, rounds=5, frames=5, tag=""):
                 ms[label].append(frame_ms)
                 if label == "hybrid":
                     residual_ms.append(float(re.search(r"incl\. residual ([0-9.]+)", text).group(1)))
-        rows.append(dict(scene=name, ms=ms, residual_ms=residual_ms))
+                if label == "sh":
+                    small_ms.append(sum(float(m.group(1)) for m in
+                                        re.finditer(r"(?:delta|cubature) \d+ \(([0-9.]+) ms\)", text)))
+        rows.append(dict(scene=name, ms=ms, residual_ms=residual_ms, sh_small_paths_ms=small_ms))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, frames=frames, rows=rows)
 
 
 def hybrid_ratio_lines(ratio, heading="## The hybrid's time against SH-only ISD (interleaved rounds)"):
     within = all("residual_ms" in row for row in ratio["rows"])  # runs before session 19 did not keep it
+    small = all("sh_small_paths_ms" in row for row in ratio["rows"])
     lines = [heading, "",
              f"Measured {ratio['date']} at {ratio['width']}x{ratio['height']}: per scene, {ratio['rounds']} rounds of "
              "SH-only ISD (`--method isd --env-mode sh`), the hybrid (`--env-mode full`) and the 2x hybrid "
@@ -157,7 +162,9 @@ def hybrid_ratio_lines(ratio, heading="## The hybrid's time against SH-only ISD 
              "asks for the hybrid within 1.5x of SH-only ISD."
              + (" The last two columns take both sides from the same renders: the hybrid's frame over that frame "
                 "less its residual pass (fence-timed), which is the SH-only work of the frame, so the machine's "
-                "drift between two renders drops out." if within else ""), "",
+                "drift between two renders drops out" + (
+                    ", plus the delta and cubature passes of the round's SH-only render (a few ms), which the hybrid "
+                    "leaves to its residual pass." if small else ".") if within else ""), "",
              "| scene | SH-only ISD ms | hybrid ms | hybrid / SH-only | rounds' range | hybrid 2x ms | 2x / SH-only |"
              + (" within the hybrid's frames | its rounds' range |" if within else ""),
              "|---|---:|---:|---:|---:|---:|---:|" + ("---:|---:|" if within else "")]
@@ -168,7 +175,8 @@ def hybrid_ratio_lines(ratio, heading="## The hybrid's time against SH-only ISD 
         line = (f"| {row['scene']} | {sh:.1f} | {hybrid:.1f} | {hybrid / sh:.2f} | "
                 f"{min(rounds):.2f}-{max(rounds):.2f} | {two:.1f} | {two / sh:.2f} |")
         if within:
-            own = [h / (h - r) for h, r in zip(ms["hybrid"], row["residual_ms"])]
+            extra = row["sh_small_paths_ms"] if small else [0.0] * len(ms["hybrid"])
+            own = [h / (h - r + e) for h, r, e in zip(ms["hybrid"], row["residual_ms"], extra)]
             line += f" {statistics.median(own):.2f} | {min(own):.2f}-{max(own):.2f} |"
         lines.append(line)
     return lines + [""]

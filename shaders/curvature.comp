@@ -219,8 +219,8 @@ void main() {
   imageStore(kernel_major, pixel, vec4(f.major_axis, f.sigma_minor));
   imageStore(normal_dx, pixel, vec4(along_x.dn, along_x.usable ? 1.0 : 0.0));
   imageStore(normal_dy, pixel, vec4(along_y.dn, along_y.usable ? 1.0 : 0.0));
-  imageStore(reflection_dx, pixel, vec4(dr_dx, 0.0));
+  int path = push.paths.x != 0 ? int(adaptivePath(f.sigma_major, f.sigma_minor)) : -1;
+  imageStore(reflection_dx, pixel, vec4(dr_dx, float(path)));  // w: the adaptive path, for the residual pass
   imageStore(reflection_dy, pixel, vec4(dr_dy, 0.0));
-  if (push.paths.x != 0)
-    appendPixel(kFirstPathList + int(adaptivePath(f.sigma_major, f.sigma_minor)), pixel, u.size_mode.xy);
+  if (push.paths.x != 0) appendPixel(kFirstPathList + path, pixel, u.size_mode.xy);
 }

@@ -20,8 +20,15 @@
 //     0.16 with these denser taps (docs/method.md "Full frequency").
 // The level is chosen from the texel height pi/H, the equator's texel size: towards the poles a
 // row's texels narrow in u, so there the filter is a little short along u (never too wide).
-// A tiny footprint reads level 0 bilinearly, on the envmap's own texel grid: with E_L(r) from ISD
-// the hybrid then equals the plain bilinear lookup of E but for E_L's own interpolation.
+// A tiny footprint reads level 0 bilinearly, on the envmap's own texel grid.
+//
+// Footprints on the adaptive delta and cubature paths (the small ones; push.paths.x) take E
+// itself through the same taps, from layer 1 of the map, and their ISD passes do not run: the box
+// integral of E is what the reference computes, and at their size the taps hold E_L's smooth
+// variation as well as R's. Interior mean FLIP against SSAA 16x16 went 0.0186 / 0.0287 / 0.0160 /
+// 0.0130 → 0.0168 / 0.0197 / 0.0159 / 0.0118 on the benchmark scenes (RMSE unchanged to 1e-4),
+// while skipping two ISD passes (docs/method.md "Full frequency"). Layer 1 carries layer 0's
+// detail levels, so these footprints keep the tap spacing they had.
 #include "shared.h"
 #include "equirect.glsl"
 
@@ -30,7 +37,7 @@ layout(set = 0, binding = kBindingResidualReflection, rgba32f) uniform readonly 
 layout(set = 0, binding = kBindingResidualDx, rgba32f) uniform readonly image2D reflection_dx;
 layout(set = 0, binding = kBindingResidualDy, rgba32f) uniform readonly image2D reflection_dy;
 layout(set = 0, binding = kBindingResidualAlbedo, rgba16f) uniform readonly image2D gbuffer_albedo;
-layout(set = 0, binding = kBindingResidualMap) uniform sampler2D residual;
+layout(set = 0, binding = kBindingResidualMap) uniform sampler2DArray residual;  // layer 0: E - E_L, 1: E
 layout(set = 0, binding = kBindingResidualOutput, rgba32f) uniform image2D out_color;
 layout(set = 0, binding = kBindingResidualFineCentre, rgba32f) uniform readonly image2D fine_centre;
 layout(set = 0, binding = kBindingResidualFineDx, rgba32f) uniform readonly image2D fine_dx;
@@ -54,7 +61,7 @@ const int kMaxBrightTapsPerAxis = 16;
 // reach. (With 2^j twice the reach, 2 x 2 texels, a light up to four reaches away made the
 // footprint bright: 11-33 % more taps for the same image, docs/method.md.) The reach along u
 // grows as 1 / sin(theta) towards the poles; a footprint over a pole keeps level-0 spacing.
-int detailLevel(vec3 r, float radius) {
+int detailLevel(vec3 r, float radius, float layer) {
   vec2 uv = equirectUv(r);
   float theta = uv.y * kPi;
   if (theta - radius <= 0.0 || theta + radius >= kPi) return 0;
@@ -73,7 +80,7 @@ int detailLevel(vec3 r, float radius) {
   for (int y = lo.y; y <= hi.y; ++y)
     for (int x = lo.x; x <= hi.x; ++x) {
       ivec2 texel = ivec2((x % size.x + size.x) % size.x, clamp(y, 0, size.y - 1));
-      detail = min(detail, int(texelFetch(residual, texel, level).a));
+      detail = min(detail, int(texelFetch(residual, ivec3(texel, int(layer)), level).a));
     }
   return detail;
 }
@@ -127,17 +134,19 @@ vec2 tapUv(vec3 r, vec3 dx, vec3 dy, TapSeries t, float u, float v) {
 struct TapPlan {
   int nx, ny;
   float spacing, lod;
+  float layer;  // of the map: 0 for E - E_L, 1 for E
 };
 
-TapPlan planTaps(vec3 r, vec3 dx, vec3 dy, int cap_divisor) {
+TapPlan planTaps(vec3 r, vec3 dx, vec3 dy, int cap_divisor, float layer) {
   float texel = push.map.x;
   float length_x = length(dx), length_y = length(dy);
   // The taps lie within atan(|dx|/2 + |dy|/2) of r (dr/dx and dr/dy are tangent to the unit r).
-  int detail = detailLevel(r, 0.5 * (length_x + length_y));
+  int detail = detailLevel(r, 0.5 * (length_x + length_y), layer);
   bool bright = detail == kResidualBrightDetail;
   float cell = bright ? texel / kBrightTapsPerTexel : texel * exp2(float(detail));
   int max_taps = (bright ? kMaxBrightTapsPerAxis : kMaxTapsPerAxis) / cap_divisor;
   TapPlan plan;
+  plan.layer = layer;
   plan.nx = clamp(int(ceil(length_x / cell)), 1, max_taps);
   plan.ny = clamp(int(ceil(length_y / cell)), 1, max_taps);
   plan.spacing = max(length_x / float(plan.nx), length_y / float(plan.ny));
@@ -165,7 +174,7 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
   for (int j = 0; j < plan.ny; ++j)
     for (int i = 0; i < plan.nx; ++i) {
       float u = (float(i) + 0.5) / float(plan.nx) - 0.5, v = (float(j) + 0.5) / float(plan.ny) - 0.5;
-      sum += textureLod(residual, tapUv(r, dx, dy, series, u, v), plan.lod).rgb;
+      sum += textureLod(residual, vec3(tapUv(r, dx, dy, series, u, v), plan.layer), plan.lod).rgb;
     }
   return sum / float(plan.nx * plan.ny);
 }
@@ -175,7 +184,7 @@ vec3 parallelogramMean(vec3 r, vec3 dx, vec3 dy, TapPlan plan) {
 // (a rim, a tight curve). The samples off the pixel's surface are left out, as in the kernel's
 // moment match; with none on it, the pixel's own parallelogram. `holds` is false when the
 // series pipeline must leave the pixel to the exact one.
-vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
+vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, float layer, out bool holds) {
   // Each half-pixel box planned once: planning reads the detail levels, and the series check and
   // the integration both need the plan.
   vec3 centres[4], xs[4], ys[4];
@@ -189,12 +198,12 @@ vec3 halfPixelMean(ivec2 pixel, vec3 r, vec3 dx, vec3 dy, out bool holds) {
     centres[count] = centre.xyz;
     xs[count] = imageLoad(fine_dx, fine_pixel).xyz;
     ys[count] = imageLoad(fine_dy, fine_pixel).xyz;
-    plans[count] = planTaps(centres[count], xs[count], ys[count], 2);
+    plans[count] = planTaps(centres[count], xs[count], ys[count], 2, layer);
     holds = holds && placesTaps(centres[count], xs[count], ys[count], plans[count]);
     ++count;
   }
   if (count == 0) {
-    TapPlan plan = planTaps(r, dx, dy, 1);
+    TapPlan plan = planTaps(r, dx, dy, 1, layer);
     holds = placesTaps(r, dx, dy, plan);
     return holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
   }
@@ -212,13 +221,17 @@ void main() {
   if (!listedPixel(kExactTaps ? kResidualExactList : kMirrorList, push.footprint.zw, pixel)) return;
   vec3 r = imageLoad(kernel_axis, pixel).xyz;
   if (r == vec3(0.0)) return;  // no footprint (the curvature pass found none)
-  vec3 dx = imageLoad(reflection_dx, pixel).xyz, dy = imageLoad(reflection_dy, pixel).xyz;
+  vec4 dx_path = imageLoad(reflection_dx, pixel);
+  vec3 dx = dx_path.xyz, dy = imageLoad(reflection_dy, pixel).xyz;
+  int path = int(round(dx_path.w));
+  bool takes_envmap = push.paths.x != 0 && (path == kAdaptivePathDelta || path == kAdaptivePathCubature);
+  float layer = takes_envmap ? 1.0 : 0.0;
   vec3 mean;
   bool holds;
   if (push.footprint.x == 2) {
-    mean = halfPixelMean(pixel, r, dx, dy, holds);
+    mean = halfPixelMean(pixel, r, dx, dy, layer, holds);
   } else {
-    TapPlan plan = planTaps(r, dx, dy, 1);
+    TapPlan plan = planTaps(r, dx, dy, 1, layer);
     holds = placesTaps(r, dx, dy, plan);
     mean = holds ? parallelogramMean(r, dx, dy, plan) : vec3(0.0);
   }
@@ -227,5 +240,6 @@ void main() {
     return;
   }
   vec3 albedo = imageLoad(gbuffer_albedo, pixel).rgb;
-  imageStore(out_color, pixel, vec4(imageLoad(out_color, pixel).rgb + albedo * mean, 1.0));
+  vec3 isd = takes_envmap ? vec3(0.0) : imageLoad(out_color, pixel).rgb;  // no ISD pass wrote these
+  imageStore(out_color, pixel, vec4(isd + albedo * mean, 1.0));
 }

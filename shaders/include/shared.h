@@ -65,7 +65,7 @@ ISD_CONST(int, kBindingKernelAxis, 4);    // out: xyz = reflected direction r, w
 ISD_CONST(int, kBindingKernelMajor, 5);   // out: xyz = major axis t (unit, orthogonal to r), w = sigma_minor
 ISD_CONST(int, kBindingNormalDx, 6);      // out: xyz = dn/dx per pixel, w = 1 if the x difference was usable
 ISD_CONST(int, kBindingNormalDy, 7);      // out: xyz = dn/dy per pixel, w = 1 if the y difference was usable
-ISD_CONST(int, kBindingReflectionDx, 8);  // out: xyz = dr/dx (reflection Jacobian column), for textureGrad
+ISD_CONST(int, kBindingReflectionDx, 8);  // out: xyz = dr/dx (reflection Jacobian column), for textureGrad; w = adaptive path (-1: none)
 ISD_CONST(int, kBindingReflectionDy, 9);  // out: xyz = dr/dy
 ISD_CONST(int, kBindingCurvatureLists, 10);  // PixelLists: reads list 0, appends to path lists
 ISD_CONST(int, kBindingCurvaturePaths, 11);  // std430 uint[]: adaptive path per (sigma, aspect) cell
@@ -115,6 +115,10 @@ ISD_CONST(int, kIsdPathDelta, 0);      // footprint below the table: E_L at r
 ISD_CONST(int, kIsdPathTable, 1);      // inside the table
 ISD_CONST(int, kIsdPathClampedTop, 2); // wider than the table: its widest entry
 ISD_CONST(int, kIsdPathCount, 3);
+// Adaptive path codes (sh::kPathDelta, sh::kPathCubature; checked in residual_pass.cpp), as the
+// curvature pass writes them for the residual pass.
+ISD_CONST(int, kAdaptivePathDelta, 0);
+ISD_CONST(int, kAdaptivePathCubature, 1);
 
 #ifdef __cplusplus
 #define ISD_STRUCT(name) struct name
@@ -205,6 +209,9 @@ ISD_STRUCT(ResidualPush) {
   // pixel to the exact-tap pipeline (shaders/residual.comp; for checking the series);
   // z, w = the frame's width and height (the mirror list's pixel indices)
   ivec4 footprint;
+  // x = 1: footprints on the adaptive delta and cubature paths take E itself through the taps
+  // (layer 1 of the map) and are written, not added to: their ISD passes do not run
+  ivec4 paths;
 };
 
 // Tonemap and FXAA passes (set 0).

@@ -111,7 +111,7 @@ Precomputed precompute(const PrecomputeOptions& options, const ImageRGB& envmap,
     render::ResidualDetailThresholds thresholds;
     thresholds.bright = static_cast<float>(kBrightDetailFactor * mean);
     if (options.adaptive != "off") thresholds.smooth = static_cast<float>(options.adaptive_params.tolerance * mean);
-    settings.residual = render::makeResidualMap(residual, thresholds);
+    settings.residual = render::makeResidualMap(residual, envmap, thresholds);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("residual mip chain and detail levels (taps denser than a texel where level 1 misses by > %.4g, by "
                 "a coarse level where within %.4g; mean radiance %.4g) in %.1f ms\n",

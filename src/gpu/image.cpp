@@ -19,7 +19,7 @@ bool isDepthFormat(VkFormat format) {
 
 Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
              uint32_t mip_levels, Kind kind)
-    : format_(format), width_(width), height_(height), mip_levels_(mip_levels), layers_(kind == Kind::kCube ? 6 : 1) {
+    : format_(format), width_(width), height_(height), mip_levels_(mip_levels), layers_(kind == Kind::kCube ? 6 : kind == Kind::kPair ? 2 : 1) {
   VkDevice device = context.device();
   const auto& limits = context.properties().limits;
   if (width == 0 || height == 0 || width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
@@ -52,7 +52,9 @@ Image::Image(Context& context, uint32_t width, uint32_t height, VkFormat format,
 
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view_info.image = image;
-  view_info.viewType = kind == Kind::kCube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
+  view_info.viewType = kind == Kind::kCube   ? VK_IMAGE_VIEW_TYPE_CUBE
+                      : kind == Kind::kPair ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                            : VK_IMAGE_VIEW_TYPE_2D;
   view_info.format = format;
   view_info.subresourceRange = {aspect_, 0, mip_levels, 0, layers_};
   VkImageView view = VK_NULL_HANDLE;

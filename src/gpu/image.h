@@ -15,7 +15,8 @@ namespace isd::gpu {
 class Image {
  public:
   Image() = default;
-  enum class Kind { k2D, kCube };  // a cube has 6 square layers (+X, -X, +Y, -Y, +Z, -Z)
+  // A cube has 6 square layers (+X, -X, +Y, -Y, +Z, -Z); a pair is a 2D array of two layers.
+  enum class Kind { k2D, kCube, kPair };
 
   Image(Context& context, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
         uint32_t mip_levels = 1, Kind kind = Kind::k2D);

@@ -54,7 +54,10 @@ std::string adaptiveStatistics(const sh::AdaptivePathTable& paths, const FrameTi
     directions += double(pixels) * evaluations;
     if (pixels == 0 && timings.path_ms[path] == 0.0) continue;
     char part[96];
-    std::snprintf(part, sizeof(part), " %s %u (%.1f ms)", name.c_str(), pixels, timings.path_ms[path]);
+    if (path < sh::kPathIsdBase && timings.residual_ms > 0.0)  // E through the residual pass's taps
+      std::snprintf(part, sizeof(part), " %s %u (in the residual pass)", name.c_str(), pixels);
+    else
+      std::snprintf(part, sizeof(part), " %s %u (%.1f ms)", name.c_str(), pixels, timings.path_ms[path]);
     line += part;
   }
   char tail[160];

@@ -65,7 +65,7 @@ Renderer::Renderer(gpu::Context& context, const scene::Scene& scene, const Image
   if (settings.isd) createIsdPasses(context, *settings.isd, paths);
   if (settings.isd && settings.residual)
     residual_ = std::make_unique<ResidualPass>(context, *gbuffer_, *curvature_, output_, *lists_, *settings.residual,
-                                               settings.residual_exact_taps);
+                                               paths != nullptr, settings.residual_exact_taps);
 }
 
 void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, const sh::AdaptivePathTable* paths) {
@@ -84,7 +84,10 @@ void Renderer::createIsdPasses(gpu::Context& context, const IsdSetup& full, cons
     if (!used[path]) continue;
     const int list = shared::kFirstPathList + static_cast<int>(path);
     if (path == sh::kPathDelta || path == sh::kPathCubature) {
-      path_passes_.push_back({path, make(full, path == sh::kPathDelta ? shared::kIsdModeDelta : shared::kIsdModeCubature, list)});
+      // In the full-frequency hybrid these small footprints take E itself through the residual
+      // pass's taps, the box the reference filters with (docs/method.md "Full frequency").
+      if (!settings_.residual)
+        path_passes_.push_back({path, make(full, path == sh::kPathDelta ? shared::kIsdModeDelta : shared::kIsdModeCubature, list)});
       continue;
     }
     const size_t bucket = path - sh::kPathIsdBase;
@@ -176,7 +179,9 @@ ImageRGB Renderer::render(const CameraFrame& camera, const FrameRequest& request
     local.gbuffer_timestamp_ms = timestamps_->sumMs(static_cast<uint32_t>(n * n));
   } else {
     const bool filtered = has_mirrors_ && (request.method == Method::kIsd || request.method == Method::kCubemap);
-    if (filtered && ((request.method == Method::kIsd && !isd_ && path_passes_.empty()) ||
+    // (In the full-frequency hybrid the residual pass alone may serve every mirror pixel: a constant
+    // envmap's footprints all take the delta and cubature paths.)
+    if (filtered && ((request.method == Method::kIsd && !isd_ && path_passes_.empty() && !residual_) ||
                      (request.method == Method::kCubemap && !cubemap_)))
       throw Error(ExitCode::kInternal, "the renderer was configured without this method");
     shared::GbufferPush push{};

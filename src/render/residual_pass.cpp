@@ -4,11 +4,16 @@
 #include <array>
 #include <cmath>
 
+#include "core/error.h"
 #include "render/residual_detail.h"
 #include "shaders/residual_comp.spv.h"
+#include "sh/adaptive_paths.h"
 #include "sh/sh_projection.h"
 
 namespace isd::render {
+
+static_assert(shared::kAdaptivePathDelta == sh::kPathDelta && shared::kAdaptivePathCubature == sh::kPathCubature,
+              "the residual shader reads the adaptive path codes");
 
 ImageRGB residualImage(const ImageRGB& envmap, const sh::ShCoefficientsRGB& band_limited) {
   // Same texel centres as the projection's (docs/conventions.md), so E_L is exact at each texel.
@@ -45,23 +50,31 @@ std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image) {
   return levels;
 }
 
-ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresholds& thresholds) {
-  ResidualMap map{residual.width, residual.height, equirectMipChain(residual)};
+ResidualMap makeResidualMap(const ImageRGB& residual, const ImageRGB& envmap, const ResidualDetailThresholds& thresholds) {
+  if (envmap.width != residual.width || envmap.height != residual.height)
+    throw Error(ExitCode::kInternal, "the residual and its envmap differ in size");
+  ResidualMap map{residual.width, residual.height, equirectMipChain(residual), equirectMipChain(envmap)};
   const std::vector<std::vector<int8_t>> detail = residualDetailLevels(map.levels, map.width, map.height, thresholds);
   for (size_t j = 0; j < map.levels.size(); ++j)
-    for (size_t i = 0; i < detail[j].size(); ++i) map.levels[j][4 * i + 3] = static_cast<float>(detail[j][i]);
+    for (size_t i = 0; i < detail[j].size(); ++i)
+      map.levels[j][4 * i + 3] = map.envmap_levels[j][4 * i + 3] = static_cast<float>(detail[j][i]);
   return map;
 }
 
 ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                            const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual,
-                           bool exact_taps_only)
+                           bool small_footprints_take_envmap, bool exact_taps_only)
     : width_(output.width()), height_(output.height()), lists_(lists) {
   const std::vector<std::vector<float>>& levels = residual.levels;
+  // Layer 0 is E - E_L, layer 1 is E (uploadMipChain takes each mip's layers one after another).
   map_ = gpu::Image(context, static_cast<uint32_t>(residual.width), static_cast<uint32_t>(residual.height),
                     VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                    static_cast<uint32_t>(levels.size()));
-  gpu::uploadMipChain(context, map_, levels);
+                    static_cast<uint32_t>(levels.size()), gpu::Image::Kind::kPair);
+  if (residual.envmap_levels.size() != levels.size()) throw Error(ExitCode::kInternal, "the residual map has no E layer");
+  std::vector<std::vector<float>> layers = levels;
+  for (size_t j = 0; j < layers.size(); ++j)
+    layers[j].insert(layers[j].end(), residual.envmap_levels[j].begin(), residual.envmap_levels[j].end());
+  gpu::uploadMipChain(context, map_, layers);
   // Each tap reads the one mip level nearest its prefilter width, not a blend of two: half the
   // texel reads. On the benchmark scenes the residual pass ran 19-43 % faster (teapot at 1x: no
   // change), interior RMSE moved by -5 to +1.3 % and mean FLIP by at most 0.0001 (docs/method.md
@@ -76,6 +89,7 @@ ResidualPass::ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, co
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   push_.footprint = glm::ivec4(curvature.fineCentre() ? 2 : 1, exact_taps_only ? 1 : 0, static_cast<int>(width_),
                                static_cast<int>(height_));
+  push_.paths = glm::ivec4(small_footprints_take_envmap ? 1 : 0, 0, 0, 0);
 
   const std::array<VkDescriptorSetLayoutBinding, 10> bindings{{
       computeBinding(shared::kBindingResidualReflection, storage),

@@ -25,18 +25,21 @@ std::vector<std::vector<float>> equirectMipChain(const ImageRGB& image);
 
 // What the residual pass samples, made once per envmap and degree (not per frame size): the mip
 // chain of E - E_L with the detail levels (render/residual_detail.h) in its alpha channel, which
-// no tap reads.
+// no tap reads, and the mip chain of E itself with the same alpha. Footprints on the adaptive
+// delta and cubature paths take E through the taps (shaders/residual.comp), so the E_L detail
+// that E adds, smooth at those footprints' size, does not change their tap spacing.
 struct ResidualMap {
   int width = 0, height = 0;  // level 0
-  std::vector<std::vector<float>> levels;
+  std::vector<std::vector<float>> levels;         // E - E_L
+  std::vector<std::vector<float>> envmap_levels;  // E
 };
-ResidualMap makeResidualMap(const ImageRGB& residual, const ResidualDetailThresholds& thresholds);
+ResidualMap makeResidualMap(const ImageRGB& residual, const ImageRGB& envmap, const ResidualDetailThresholds& thresholds);
 
 class ResidualPass {
  public:
   ResidualPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                const gpu::Image& output, const PixelLists& lists, const ResidualMap& residual,
-               bool exact_taps_only = false);
+               bool small_footprints_take_envmap, bool exact_taps_only = false);
   void record(VkCommandBuffer cmd) const;
 
  private:

@@ -18,6 +18,7 @@
 #include "render/camera_setup.h"
 #include "render/renderer.h"
 #include "scene/gltf_loader.h"
+#include "sh/adaptive_paths.h"
 #include "sh/frame.h"
 #include "sh/sh_eval.h"
 #include "sh/sh_projection.h"
@@ -102,6 +103,27 @@ TEST(Hybrid, FlatMirrorReproducesTheFullEnvmapLookup) {
               sh_error);
   ASSERT_GT(sh_error, 0.01);  // the envmap has detail E_15 cannot hold
   EXPECT_LT(hybrid_error, 0.1 * sh_error);
+}
+
+// In the hybrid, footprints on the adaptive delta and cubature paths take E itself through the
+// residual pass's taps, and no ISD pass runs for them (render/renderer.cpp, shaders/residual.comp):
+// on a mirror sphere, whose footprints run from a pixel's width at the centre to wide at the rim,
+// both paths hold pixels, and their passes take no time.
+TEST(Hybrid, SmallFootprintsTakeTheEnvmapThroughTheResidualPass) {
+  const scene::Scene sphere = makeSphereScene(glm::vec3(0.0f), 1.0f, 48, 96, glm::vec3(1.0f));
+  scene::Camera camera;
+  camera.eye = glm::vec3(0.0f, 0.3f, 3.0f);
+  camera.target = glm::vec3(0.0f);
+  FullMode mode = fullModeRenderer(sphere, makeTestEnvmap(512), 96, 72, "on", sh::kDefaultWindow, 1);
+  render::FrameTimings timings;
+  mode.renderer->render(render::makeCameraFrame(camera, 96, 72, 0.01f), {render::Method::kIsd, 1}, &timings);
+  std::printf("delta pixels %u, cubature pixels %u, residual pass %.1f ms\n", timings.path_pixels[sh::kPathDelta],
+              timings.path_pixels[sh::kPathCubature], timings.residual_ms);
+  EXPECT_GT(timings.path_pixels[sh::kPathDelta], 0u);
+  EXPECT_GT(timings.path_pixels[sh::kPathCubature], 0u);
+  EXPECT_EQ(timings.path_ms[sh::kPathDelta], 0.0);
+  EXPECT_EQ(timings.path_ms[sh::kPathCubature], 0.0);
+  EXPECT_GT(timings.residual_ms, 0.0);
 }
 
 // With the 2x G-buffer the residual integrates four half-pixel parallelograms, each through its
