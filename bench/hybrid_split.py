@@ -10,6 +10,9 @@ SH-only ISD in `sh` mode is the hybrid's E_L half, so for each benchmark scene t
 - *ideal residual*: ISD_sh + (SSAA16_full - SSAA16_sh), which leaves only the E_L half's error;
 and prints RMSE (linear) and mean FLIP (LDR-FLIP of the tonemapped images, flip-evaluator, as the
 benchmark) over all pixels and interior mirror pixels, for the 1x and the 2x hybrid and SSAA 4x4.
+Since session 19 the hybrid's small footprints (adaptive ISD's delta and cubature paths) take E
+itself through the residual's taps, so there the hybrid holds no E_L half to swap: the *ideal E_L*
+rows then mix two methods and say little; the *ideal residual* rows do not read the hybrid.
 The tonemap is core/tonemap.h's (1 - exp(-c), sRGB, 8 bits; checked here against the
 benchmark's PNG of the reference to within one code value).
 
