@@ -61,7 +61,7 @@ const int kMaxBrightTapsPerAxis = 16;
 // reach. (With 2^j twice the reach, 2 x 2 texels, a light up to four reaches away made the
 // footprint bright: 11-33 % more taps for the same image, docs/method.md.) The reach along u
 // grows as 1 / sin(theta) towards the poles; a footprint over a pole keeps level-0 spacing.
-int detailLevel(vec3 r, float radius, float layer) {
+int detailLevel(vec3 r, float radius) {
   vec2 uv = equirectUv(r);
   float theta = uv.y * kPi;
   if (theta - radius <= 0.0 || theta + radius >= kPi) return 0;
@@ -76,11 +76,11 @@ int detailLevel(vec3 r, float radius, float layer) {
   ivec2 size = max(ivec2(level0) >> level, ivec2(1));
   vec2 to_level = vec2(size) / level0;
   ivec2 lo = ivec2(floor((uv * level0 - reach) * to_level)), hi = ivec2(floor((uv * level0 + reach) * to_level));
-  int detail = 255;
+  int detail = 255;  // layer 0's: layer 1 carries the same levels
   for (int y = lo.y; y <= hi.y; ++y)
     for (int x = lo.x; x <= hi.x; ++x) {
       ivec2 texel = ivec2((x % size.x + size.x) % size.x, clamp(y, 0, size.y - 1));
-      detail = min(detail, int(texelFetch(residual, ivec3(texel, int(layer)), level).a));
+      detail = min(detail, int(texelFetch(residual, ivec3(texel, 0), level).a));
     }
   return detail;
 }
@@ -141,7 +141,7 @@ TapPlan planTaps(vec3 r, vec3 dx, vec3 dy, int cap_divisor, float layer) {
   float texel = push.map.x;
   float length_x = length(dx), length_y = length(dy);
   // The taps lie within atan(|dx|/2 + |dy|/2) of r (dr/dx and dr/dy are tangent to the unit r).
-  int detail = detailLevel(r, 0.5 * (length_x + length_y), layer);
+  int detail = detailLevel(r, 0.5 * (length_x + length_y));
   bool bright = detail == kResidualBrightDetail;
   float cell = bright ? texel / kBrightTapsPerTexel : texel * exp2(float(detail));
   int max_taps = (bright ? kMaxBrightTapsPerAxis : kMaxTapsPerAxis) / cap_divisor;
