@@ -34,8 +34,9 @@ uint64_t estimateRendererDeviceBytes(const scene::Scene& scene, const ImageRGB& 
     if (bucket) uploaded += bucket->table.weights.size() * sizeof(float);
   if (settings.cubemap)
     for (const std::vector<float>& level : settings.cubemap->levels) uploaded += level.size() * sizeof(float);
-  if (settings.residual)  // two layers with mips: E - E_L and E (render/residual_pass.h)
-    uploaded += 2 * static_cast<uint64_t>(settings.residual->width) * settings.residual->height * kRgba32f * 4 / 3;
+  if (settings.residual)  // both layers, every level: E - E_L and E (render/residual_pass.h)
+    for (const auto* layer : {&settings.residual->levels, &settings.residual->envmap_levels})
+      for (const std::vector<float>& level : *layer) uploaded += level.size() * sizeof(float);
   return bytes + 2 * uploaded;
 }
 
