@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // The ISD pass (Soler et al. 2015): per mirror pixel, the integral of the envmap against the
 // pixel's anisotropic Gaussian, as a sum over the shared direction set d_m rotated into the
 // pixel's kernel frame R = [t, r x t, r]:
@@ -16,6 +17,11 @@ layout(constant_id = 1) const int kIsdMode = kIsdModePlain;
 // The table's directions are the centre lobe and mirror pairs 2j-1, 2j with equal weights
 // (docs/math.md §3.1; isd_pass.cpp checks the table before it says so).
 layout(constant_id = 2) const bool kMirrorPairs = false;
+// The table's direction count where the generated shader unrolls its loop over mirror pairs (0:
+// a loop over p.grid.z). llvmpipe keeps a value that a loop carries in memory and writes it under
+// the execution mask, a load, a blend and a store per accumulator per iteration; unrolled, the
+// kernel's accumulators are plain values. isd_pass.cpp decides (docs/method.md "ISD").
+layout(constant_id = 3) const int kUnrolledDirections = 0;
 layout(local_size_x = kTileSize, local_size_y = kTileSize) in;
 
 layout(std140, set = 0, binding = kBindingIsdParams) uniform Params { IsdParams p; };
@@ -68,8 +74,14 @@ vec3 lobe(mat3 frame, int m) { return toShFrame(frame * texelFetch(directions, m
 vec3 tableIntegral(mat3 frame, Cells cells, int direction_count) {
   startKernel(cells, lobe(frame, 0), 0);
   if (kMirrorPairs) {  // one set of table weights serves both lobes of a pair
-    for (int m = 1; m + 1 < direction_count; m += 2)
-      accumulatePair(cells, lobe(frame, m), lobe(frame, m + 1), m * kBandGroups);
+    if (kUnrolledDirections > 0) {
+      // The bound as `m < constant`: written `m + 1 < constant`, Mesa 22.3 did not unroll it.
+      [[unroll]] for (int m = 1; m < kUnrolledDirections - 1; m += 2)
+        accumulatePair(cells, lobe(frame, m), lobe(frame, m + 1), m * kBandGroups);
+    } else {
+      for (int m = 1; m + 1 < direction_count; m += 2)
+        accumulatePair(cells, lobe(frame, m), lobe(frame, m + 1), m * kBandGroups);
+    }
     return kernelDotEnv();
   }
   int m = 1;

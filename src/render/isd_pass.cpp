@@ -34,6 +34,14 @@ bool hasMirrorPairs(const IsdTableData& table) {
   return true;
 }
 
+int unrolledDirections(const IsdTableData& table, IsdVariant variant) {
+  const int directions = static_cast<int>(table.directions.size());
+  const int64_t lobe_basis_functions = int64_t(directions) * (table.lmax + 1) * (table.lmax + 1);
+  const bool unroll = variant == IsdVariant::kGenerated && hasMirrorPairs(table) &&
+                      lobe_basis_functions <= kMaxUnrolledLobeBasisFunctions;
+  return unroll ? directions : 0;
+}
+
 IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const CurvaturePass& curvature,
                  const gpu::Image& output, const IsdTableData& table, const sh::ShCoefficientsRGB& env,
                  IsdVariant variant, const std::filesystem::path& shader_cache_dir, const PixelLists& lists,
@@ -84,10 +92,13 @@ IsdPass::IsdPass(gpu::Context& context, const GbufferPass& gbuffer, const Curvat
       computeBinding(shared::kBindingIsdStats, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
       computeBinding(shared::kBindingIsdLists, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER),
   }};
-  const int32_t constants[3] = {table.lmax, mode, static_cast<int32_t>(hasMirrorPairs(table) ? VK_TRUE : VK_FALSE)};
-  const VkSpecializationMapEntry entries[3] = {
-      {0, 0, sizeof(int32_t)}, {1, sizeof(int32_t), sizeof(int32_t)}, {2, 2 * sizeof(int32_t), sizeof(VkBool32)}};
-  VkSpecializationInfo specialization{3, entries, sizeof(constants), constants};
+  const int32_t constants[4] = {table.lmax, mode, static_cast<int32_t>(hasMirrorPairs(table) ? VK_TRUE : VK_FALSE),
+                                unrolledDirections(table, variant)};
+  const VkSpecializationMapEntry entries[4] = {{0, 0, sizeof(int32_t)},
+                                               {1, sizeof(int32_t), sizeof(int32_t)},
+                                               {2, 2 * sizeof(int32_t), sizeof(VkBool32)},
+                                               {3, 3 * sizeof(int32_t), sizeof(int32_t)}};
+  VkSpecializationInfo specialization{4, entries, sizeof(constants), constants};
   if (variant == IsdVariant::kGenerated && table.lmax > kMaxGeneratedDegree)
     throw Error(ExitCode::kUsage, "the generated ISD shader goes up to L = " + std::to_string(kMaxGeneratedDegree) +
                                       " (lavapipe's compile time explodes beyond); use the generic variant");

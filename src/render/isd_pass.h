@@ -44,6 +44,14 @@ bool hasMirrorPairs(const IsdTableData& table);
 
 enum class IsdVariant { kGenerated, kGeneric };
 
+// How many directions the generated shader's loop over mirror pairs is unrolled for (its
+// kUnrolledDirections), 0 for a loop. Unrolled, llvmpipe keeps the kernel's accumulators as
+// plain values instead of masked stores (0.8-0.9x the pass at L = 7-22); past about 16k basis
+// functions over the lobes the unrolled body outgrows the caches and is slower (1.15x at L = 30),
+// and its compile takes twice as long (docs/method.md "ISD").
+constexpr int kMaxUnrolledLobeBasisFunctions = 16384;
+int unrolledDirections(const IsdTableData& table, IsdVariant variant);
+
 struct IsdPathCounts {
   uint32_t delta = 0, table = 0, clamped_top = 0;
 };

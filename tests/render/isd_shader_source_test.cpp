@@ -90,4 +90,39 @@ TEST(HasMirrorPairs, HoldsExactlyForTheMirrorPairTables) {
   EXPECT_FALSE(isd::render::hasMirrorPairs(broken));
 }
 
+// A table with the mirror-pair structure (centre lobe, then pairs {d, (-d.x, -d.y, d.z)} with equal
+// weights), of any degree and direction count, without solving for its weights.
+isd::render::IsdTableData mirrorPairShape(int lmax, int directions) {
+  isd::render::IsdTableData table;
+  table.lmax = lmax;
+  table.sigma_count = table.aspect_count = 2;
+  table.directions.push_back(glm::vec4(0, 0, 1, 0));
+  for (int pair = 0; 2 * pair + 1 < directions; ++pair) {
+    const float angle = 0.3f * float(pair + 1), tilt = 0.2f + 0.05f * float(pair);
+    const glm::vec4 d(std::sin(tilt) * std::cos(angle), std::sin(tilt) * std::sin(angle), std::cos(tilt), 0);
+    table.directions.push_back(d);
+    table.directions.push_back(glm::vec4(-d.x, -d.y, d.z, 0));
+  }
+  table.weights.assign(size_t(table.sigma_count) * table.aspect_count * (lmax + 1) * directions, 0.25f);
+  return table;
+}
+
+// The generated shader unrolls its pair loop while the lobes' basis functions stay within the
+// bound, and never for the generic variant or a table without mirror pairs.
+TEST(UnrolledDirections, FollowsTheBoundAndTheVariant) {
+  using isd::render::IsdVariant;
+  using isd::render::unrolledDirections;
+  const auto l15 = mirrorPairShape(15, 15), l22 = mirrorPairShape(22, 23), l30 = mirrorPairShape(30, 31);
+  ASSERT_TRUE(isd::render::hasMirrorPairs(l15));
+  ASSERT_TRUE(isd::render::hasMirrorPairs(l30));
+  EXPECT_EQ(unrolledDirections(l15, IsdVariant::kGenerated), 15);
+  EXPECT_EQ(unrolledDirections(l22, IsdVariant::kGenerated), 23);  // 23 x 529 basis functions, within the bound
+  EXPECT_EQ(unrolledDirections(l30, IsdVariant::kGenerated), 0);   // 31 x 961: beyond it
+  EXPECT_EQ(unrolledDirections(l15, IsdVariant::kGeneric), 0);
+  auto unpaired = l15;
+  unpaired.weights[3] = 0.5f;  // lobe 3 no longer weighs what its pair partner 4 does
+  ASSERT_FALSE(isd::render::hasMirrorPairs(unpaired));
+  EXPECT_EQ(unrolledDirections(unpaired, IsdVariant::kGenerated), 0);
+}
+
 }  // namespace
