@@ -16,6 +16,7 @@ add_library(isd_sh STATIC
   decomposition_table.cpp
   reference.cpp
   adaptive_paths.cpp
+  residual_share.cpp
 )
 target_link_libraries(isd_sh PUBLIC isd_core PRIVATE Threads::Threads)
 target_include_directories(isd_sh PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -1,7 +1,13 @@
 // `isd sh project|reconstruct|directions`: the command-line face of the SH core.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/args.h"
 #include "app/commands.h"
@@ -9,6 +15,7 @@
 #include "io/envmap_io.h"
 #include "io/atomic_file.h"
 #include "io/image_write.h"
+#include "sh/residual_share.h"
 #include "sh/sh_projection.h"
 #include "sh_cli/coeffs_json.h"
 #include "sh/directions.h"
@@ -26,7 +33,11 @@ constexpr const char* kShUsage =
     "  isd sh reconstruct --coeffs coeffs.json --width W --height H --out E_L.exr\n"
     "      the equirect image of the band-limited envmap the coefficients describe.\n"
     "  isd sh directions --out FILE.inc [--seed S] [--iterations N] [--threads T]\n"
-    "      regenerate the shipped optimised direction sets (src/sh/direction_data.inc).\n";
+    "      regenerate the shipped optimised direction sets (src/sh/direction_data.inc).\n"
+    "  isd sh residual-share --env FILE [--window hann] [--degrees 5,7,10,15,20,30]\n"
+    "                 [--widths 0.05,0.1,0.2] [--spectrum-lmax 120]\n"
+    "      JSON: for each L and footprint width sigma (rad), the share of the envmap's luminance\n"
+    "      energy that the residual E - E_L keeps through an isotropic Gaussian of width sigma.\n";
 
 // Degrees the commands accept: L = 200 already means 40k coefficients per channel and an envmap
 // of at least 401 x 201 texels; the library itself goes to sh::kMaxDegree.
@@ -105,6 +116,55 @@ int runDirections(const Words& words) {
   return 0;
 }
 
+// "5,7,10" -> {5, 7, 10}; every value within [lo, hi].
+std::vector<double> numberList(const Args& args, const std::string& flag, const std::string& fallback, double lo,
+                               double hi) {
+  std::vector<double> values;
+  const std::string text = args.getString(flag, fallback);
+  for (size_t start = 0; start <= text.size();) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    char* stop = nullptr;
+    const std::string item = text.substr(start, end - start);
+    const double value = std::strtod(item.c_str(), &stop);
+    if (item.empty() || *stop != '\0' || !(value >= lo && value <= hi))
+      throw Error(ExitCode::kUsage, "--" + flag + " takes numbers in [" + std::to_string(lo) + ", " +
+                                        std::to_string(hi) + "] separated by commas, not '" + text + "'");
+    values.push_back(value);
+    start = end + 1;
+  }
+  return values;
+}
+
+int runResidualShare(const Words& words) {
+  const Args args(words, {"env", "window", "degrees", "widths", "spectrum-lmax"});
+  const std::string env_path = requireString(args, "env");
+  const sh::Window window = sh::parseWindow(args.getString("window", sh::windowName(sh::kDefaultWindow)));
+  const int spectrum_lmax = args.getInt("spectrum-lmax", 120);
+  if (spectrum_lmax < 2 || spectrum_lmax > kMaxCommandDegree)
+    throw Error(ExitCode::kUsage, "--spectrum-lmax must be in [2, " + std::to_string(kMaxCommandDegree) + "]");
+  const std::vector<double> degrees = numberList(args, "degrees", "5,7,10,15,20,30", 1, spectrum_lmax - 1);
+  const std::vector<double> widths = numberList(args, "widths", "0.05,0.1,0.2", 1e-3, 3.14159);
+  for (double degree : degrees)
+    if (degree != std::floor(degree)) throw Error(ExitCode::kUsage, "--degrees takes whole numbers");
+  const ImageRGB envmap = io::loadEnvmap(env_path);
+  const std::vector<double> energy = sh::luminanceBandEnergy(sh::projectEquirect(envmap, spectrum_lmax));
+  nlohmann::json shares = nlohmann::json::array();
+  for (double width : widths) {
+    const std::vector<double> g = sh::isotropicGaussianAttenuation(width, spectrum_lmax);
+    // Bands above the spectrum are not counted: say so where the footprint still lets them through.
+    if (g[spectrum_lmax] * g[spectrum_lmax] > 1e-4)
+      std::fprintf(stderr, "isd sh residual-share: warning: at sigma %g band %d still passes %.1e of its energy; "
+                   "raise --spectrum-lmax\n", width, spectrum_lmax, g[spectrum_lmax] * g[spectrum_lmax]);
+    for (double degree : degrees)
+      shares.push_back({{"sigma", width}, {"lmax", static_cast<int>(degree)},
+                        {"share", sh::residualShare(energy, static_cast<int>(degree), window, g)}});
+  }
+  const nlohmann::json out = {{"envmap", env_path}, {"window", sh::windowName(window)},
+                              {"spectrum_lmax", spectrum_lmax}, {"shares", shares}};
+  std::printf("%s\n", out.dump(1).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int runSh(const Words& words) {
@@ -116,6 +176,7 @@ int runSh(const Words& words) {
   if (words[0] == "project") return runProject(rest);
   if (words[0] == "reconstruct") return runReconstruct(rest);
   if (words[0] == "directions") return runDirections(rest);
+  if (words[0] == "residual-share") return runResidualShare(rest);
   throw Error(ExitCode::kUsage, "unknown sh subcommand '" + words[0] + "'\n" + kShUsage);
 }
 

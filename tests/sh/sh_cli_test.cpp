@@ -8,8 +8,11 @@
 #include <fstream>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.h"
 #include "io/image_write.h"
+#include "sh/residual_share.h"
 #include "sh/sh_projection.h"
 #include "sh_cli/coeffs_json.h"
 
@@ -113,6 +116,35 @@ TEST(ShCommands, ExitCodesForBadInput) {
   EXPECT_EQ(run("sh reconstruct --coeffs " + (dir / "missing.json").string() + " --width 8 --height 4 --out o.exr"), 3);
   EXPECT_EQ(run("sh reconstruct --coeffs " + (dir / "broken.json").string() + " --width 8 --height 4 --out o.exr"), 5);
   EXPECT_EQ(run("sh reconstruct --coeffs " + (dir / "broken.json").string() + " --width 0 --height 4 --out o.exr"), 2);
+}
+
+// residual-share on a map band-limited at L = 6: the residual above L = 6 is empty (unwindowed),
+// and above L = 3 it is the share of bands 4..6 computed from the coefficients the map was made of.
+TEST(ShCommands, ResidualShareEndToEnd) {
+  if (!std::filesystem::exists(isdBinary())) GTEST_SKIP() << "isd binary not built at " << isdBinary();
+  const std::filesystem::path dir = std::filesystem::path(ISD_BINARY_DIR) / "tests_tmp" / "sh_cli";
+  std::filesystem::create_directories(dir);
+  sh::ShCoefficientsRGB c = randomCoefficients(6);
+  c.window = sh::Window::kNone;
+  c.rgb[0] = {60.0, 60.0, 60.0};
+  io::writeExr(dir / "share_map.exr", sh::reconstructEquirect(c, 128, 64));
+  const std::string command = isdBinary().string() + " sh residual-share --env " + (dir / "share_map.exr").string() +
+                              " --window none --degrees 3,6 --widths 0.1 --spectrum-lmax 20 > " +
+                              (dir / "share.json").string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const nlohmann::json out = nlohmann::json::parse(std::ifstream(dir / "share.json"));
+  ASSERT_EQ(out["shares"].size(), 2u);
+  const std::vector<double> g = sh::isotropicGaussianAttenuation(0.1, 6);
+  const std::vector<double> energy = sh::luminanceBandEnergy(c);
+  double above = 0.0, total = 0.0;
+  for (int l = 0; l <= 6; ++l) (l > 3 ? above : total) += g[l] * g[l] * energy[l];
+  total += above;
+  EXPECT_EQ(out["shares"][0]["lmax"], 3);
+  EXPECT_NEAR(out["shares"][0]["share"].get<double>(), above / total, 1e-6 * above / total);
+  EXPECT_LT(out["shares"][1]["share"].get<double>(), 1e-9);  // float texels: bands above 6 at rounding level
+  EXPECT_EQ(run("sh residual-share --env " + (dir / "share_map.exr").string() + " --degrees 2.5"), 2);
+  EXPECT_EQ(run("sh residual-share --env " + (dir / "share_map.exr").string() + " --widths 0"), 2);
+  EXPECT_EQ(run("sh residual-share --env " + (dir / "missing.exr").string()), 3);
 }
 
 }  // namespace
