@@ -37,7 +37,8 @@ constexpr const char* kShUsage =
     "  isd sh residual-share --env FILE [--window hann] [--degrees 5,7,10,15,20,30]\n"
     "                 [--widths 0.05,0.1,0.2] [--spectrum-lmax 120]\n"
     "      JSON: for each L and footprint width sigma (rad), the share of the envmap's luminance\n"
-    "      energy that the residual E - E_L keeps through an isotropic Gaussian of width sigma.\n";
+    "      energy that the residual E - E_L keeps through an isotropic Gaussian of width sigma (the\n"
+    "      spectrum stops at --spectrum-lmax or at the bands the envmap's size holds).\n";
 
 // Degrees the commands accept: L = 200 already means 40k coefficients per channel and an envmap
 // of at least 401 x 201 texels; the library itself goes to sh::kMaxDegree.
@@ -139,14 +140,19 @@ int runResidualShare(const Words& words) {
   const Args args(words, {"env", "window", "degrees", "widths", "spectrum-lmax"});
   const std::string env_path = requireString(args, "env");
   const sh::Window window = sh::parseWindow(args.getString("window", sh::windowName(sh::kDefaultWindow)));
-  const int spectrum_lmax = args.getInt("spectrum-lmax", 120);
-  if (spectrum_lmax < 2 || spectrum_lmax > kMaxCommandDegree)
+  const int requested_lmax = args.getInt("spectrum-lmax", 120);
+  if (requested_lmax < 2 || requested_lmax > kMaxCommandDegree)
     throw Error(ExitCode::kUsage, "--spectrum-lmax must be in [2, " + std::to_string(kMaxCommandDegree) + "]");
-  const std::vector<double> degrees = numberList(args, "degrees", "5,7,10,15,20,30", 1, spectrum_lmax - 1);
+  const std::vector<double> degrees = numberList(args, "degrees", "5,7,10,15,20,30", 1, requested_lmax - 1);
   const std::vector<double> widths = numberList(args, "widths", "0.05,0.1,0.2", 1e-3, 3.14159);
   for (double degree : degrees)
     if (degree != std::floor(degree)) throw Error(ExitCode::kUsage, "--degrees takes whole numbers");
   const ImageRGB envmap = io::loadEnvmap(env_path);
+  // Fejer's rule is exact to 2L + 1 texels a side (sh_projection.h): above that the bands alias.
+  const int spectrum_lmax = std::min(requested_lmax, (std::min(envmap.width, envmap.height) - 1) / 2);
+  if (spectrum_lmax <= static_cast<int>(*std::max_element(degrees.begin(), degrees.end())))
+    throw Error(ExitCode::kUsage, env_path + ": " + std::to_string(envmap.width) + "x" + std::to_string(envmap.height) +
+                                      " holds bands up to " + std::to_string(spectrum_lmax) + ", not above every --degrees");
   const std::vector<double> energy = sh::luminanceBandEnergy(sh::projectEquirect(envmap, spectrum_lmax));
   nlohmann::json shares = nlohmann::json::array();
   for (double width : widths) {
