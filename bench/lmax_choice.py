@@ -45,6 +45,18 @@ def residual_shares(isd, envmaps):
     return rows
 
 
+def isd_passes_ms(text):
+    """The ISD-side passes of `isd render`'s frame (the ISD paths, and the hybrid's residual pass)."""
+    return float(re.search(r"ISD ([0-9.]+)(?: incl\.|,)", text).group(1))
+
+
+def within_frame(frame_ms, isd_ms, sh_isd_ms):
+    """A frame over itself with its ISD-side passes swapped for SH-only ISD's (same round): both
+    sides share the G-buffer, shading and curvature passes of one render, so the machine's drift
+    between two renders only reaches the (fence-timed) ISD passes."""
+    return frame_ms / (frame_ms - isd_ms + sh_isd_ms)
+
+
 def hybrid_sweep(render, metrics, flip, scenes, out, width, height, rounds=5, frames=5):
     """scenes: (index, name, scene_args) of the last full run, whose full-mode SSAA 16x16 and
     interior mask are out/bench/full<index>_*."""
@@ -53,18 +65,21 @@ def hybrid_sweep(render, metrics, flip, scenes, out, width, height, rounds=5, fr
         ref_exr, ref_png = (os.path.join(out, f"full{index}_ssaa16.{ext}") for ext in ("exr", "png"))
         mask_exr = os.path.join(out, f"full{index}_aov", "interior_mirror.exr")
         mask_png = os.path.join(out, f"full{index}_aov", "interior_mirror.png")
-        errors, ms, lmax_used = {}, {"sh15": []}, {}
-        ms.update({lmax: [] for lmax in SWEEP})
+        errors, lmax_used = {}, {}
+        ms = {label: [] for label in ["sh15"] + SWEEP}
+        isd_ms = {label: [] for label in ["sh15"] + SWEEP}  # every ISD-side pass, the residual's included
         for r in range(rounds):
             print(f"hybrid against L: {name}, round {r + 1}/{rounds}", flush=True)
-            _, _, sh_ms, _ = render(f"lmax{index}_sh15", scene_args, ["--method", "isd", "--env-mode", "sh"], frames,
-                                    width, height)
+            _, _, sh_ms, text = render(f"lmax{index}_sh15", scene_args, ["--method", "isd", "--env-mode", "sh"], frames,
+                                       width, height)
             ms["sh15"].append(sh_ms)
+            isd_ms["sh15"].append(isd_passes_ms(text))
             for lmax in SWEEP:
                 exr, png, frame_ms, text = render(f"lmax{index}_full{lmax}", scene_args,
                                                   ["--method", "isd", "--env-mode", "full", "--lmax", lmax], frames,
                                                   width, height)
                 ms[lmax].append(frame_ms)
+                isd_ms[lmax].append(isd_passes_ms(text))
                 if r == 0:
                     m = metrics(ref_exr, exr, mask_exr)
                     flip_all, flip_mask = flip(ref_png, png, mask_png)
@@ -72,7 +87,7 @@ def hybrid_sweep(render, metrics, flip, scenes, out, width, height, rounds=5, fr
                                         flip_mask=flip_mask)
                     found = re.search(r"--lmax auto: L = (\d+)", text)
                     lmax_used[lmax] = int(found.group(1)) if found else int(lmax)
-        rows.append(dict(scene=name, errors=errors, ms=ms, lmax_used=lmax_used))
+        rows.append(dict(scene=name, errors=errors, ms=ms, isd_ms=isd_ms, lmax_used=lmax_used))
     return dict(date=str(datetime.date.today()), width=width, height=height, rounds=rounds, frames=frames, rows=rows)
 
 
@@ -106,9 +121,11 @@ def lines(shares, sweep):
             for lmax in SWEEP:
                 e, ms = row["errors"][lmax], row["ms"][lmax]
                 ratios = [h / s for h, s in zip(ms, sh)]
+                own = [within_frame(h, i, si) for h, i, si in zip(ms, row["isd_ms"][lmax], row["isd_ms"]["sh15"])]
                 label = lmax if lmax != "auto" else f"auto ({row['lmax_used'][lmax]})"
                 out.append(f"| {row['scene']} | {label} | {e['rmse_mask']:.4f} ({e['rmse']:.4f}) | "
                            f"{e['flip_mask']:.4f} ({e['flip']:.4f}) | {statistics.median(ms):.1f} | "
-                           f"{statistics.median(ratios):.2f} | {min(ratios):.2f}-{max(ratios):.2f} |")
+                           f"{statistics.median(ratios):.2f} | {min(ratios):.2f}-{max(ratios):.2f} | "
+                           f"{statistics.median(own):.2f} | {min(own):.2f}-{max(own):.2f} |")
         out.append("")
     return out
