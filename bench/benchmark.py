@@ -288,29 +288,11 @@ def main():
     if args.report_only:
         return report_from_last_run()
     if args.throughput_only:
-        last = os.path.join(OUT, "results.json")
-        if not os.path.exists(last):
-            print(f"needs {last} (run the full benchmark first)")
-            return 1
-        run = json.load(open(last))
-        measure_throughput(run["width"], run["height"])
-        return report_from_last_run()
+        return rerun_part(lambda run: measure_throughput(run["width"], run["height"]), needs_shared=False)
     if args.hybrid_ratio_only:
-        last = os.path.join(OUT, "results.json")
-        if not os.path.exists(last) or not os.path.isdir(SHARED):
-            print(f"needs {last} (run the full benchmark first) and {SHARED}")
-            return 1
-        run = json.load(open(last))
-        measure_hybrid_ratio(run["width"], run["height"])
-        return report_from_last_run()
+        return rerun_part(lambda run: measure_hybrid_ratio(run["width"], run["height"]), needs_shared=True)
     if args.lmax_only:
-        last = os.path.join(OUT, "results.json")
-        if not os.path.exists(last) or not os.path.isdir(SHARED):
-            print(f"needs {last} (run the full benchmark first) and {SHARED}")
-            return 1
-        run = json.load(open(last))
-        measure_lmax_choice(run["width"], run["height"])
-        return report_from_last_run()
+        return rerun_part(lambda run: measure_lmax_choice(run["width"], run["height"]), needs_shared=True)
     if args.second_resolution_only:
         if not os.path.exists(os.path.join(OUT, "results.json")):
             print(f"needs {os.path.join(OUT, 'results.json')} (run the full benchmark first)")
@@ -372,6 +354,16 @@ def main():
     write_report(results, results[0]["device"], width, height, str(datetime.date.today()), temporal, precompute, pairs,
                  hybrid_ratio, flops, second, lmax)
     return 0
+
+
+def rerun_part(measure, needs_shared):
+    """One part of the benchmark again, at the last full run's resolution, then its report."""
+    last = os.path.join(OUT, "results.json")
+    if not os.path.exists(last) or (needs_shared and not os.path.isdir(SHARED)):
+        print(f"needs {last} (run the full benchmark first)" + (f" and {SHARED}" if needs_shared else ""))
+        return 1
+    measure(json.load(open(last)))
+    return report_from_last_run()
 
 
 def measure_hybrid_ratio(width, height):

@@ -113,9 +113,12 @@ def lines(shares, sweep):
                 f"full envmap, {sweep['width']}x{sweep['height']}, measured {sweep['date']}: errors from one render "
                 f"(interior mirror pixels; all pixels in brackets), time as the median over {sweep['rounds']} "
                 f"interleaved rounds ({sweep['frames']} frames each) of the round's ratio to SH-only ISD at L = 15 "
-                "(`--env-mode sh`, the paper's comparison), with the rounds' range.", "",
-                "| scene | L | RMSE | mean FLIP | frame ms | / SH-only ISD (L = 15) | rounds' range |",
-                "|---|---|---:|---:|---:|---:|---:|"]
+                "(`--env-mode sh`, the paper's comparison), with the rounds' range. *Within the frame* is the "
+                "hybrid's frame over the same frame with its ISD-side passes (the ISD paths and the residual) "
+                "swapped for those of the round's SH-only render: both sides then share one render's G-buffer, "
+                "shading and curvature, and the drift between renders reaches only the fence-timed passes.", "",
+                "| scene | L | RMSE | mean FLIP | frame ms | / SH-only ISD (L = 15) | rounds' range | "
+                "within the frame | its range |", "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
         for row in sweep["rows"]:
             sh = row["ms"]["sh15"]
             for lmax in SWEEP:

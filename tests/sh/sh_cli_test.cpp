@@ -72,6 +72,12 @@ TEST(CoefficientJson, RejectsBadFilesNamingThem) {
 
 std::filesystem::path isdBinary() { return std::filesystem::path(ISD_BINARY_DIR) / "isd"; }
 
+std::filesystem::path scratchDir() {
+  const std::filesystem::path dir = std::filesystem::path(ISD_BINARY_DIR) / "tests_tmp" / "sh_cli";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 int run(const std::string& arguments) {
   const std::string command = isdBinary().string() + " " + arguments + " > /dev/null 2>&1";
   const int status = std::system(command.c_str());
@@ -81,8 +87,7 @@ int run(const std::string& arguments) {
 // project(EXR of a band-limited map) returns its coefficients; reconstruct returns the map.
 TEST(ShCommands, ProjectAndReconstructEndToEnd) {
   if (!std::filesystem::exists(isdBinary())) GTEST_SKIP() << "isd binary not built at " << isdBinary();
-  const std::filesystem::path dir = std::filesystem::path(ISD_BINARY_DIR) / "tests_tmp" / "sh_cli";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = scratchDir();
   sh::ShCoefficientsRGB c = randomCoefficients(6);
   c.window = sh::Window::kNone;
   c.rgb[0] = {60.0, 60.0, 60.0};  // keep every texel positive: the loader clamps negatives to 0
@@ -107,8 +112,7 @@ TEST(ShCommands, ProjectAndReconstructEndToEnd) {
 
 TEST(ShCommands, ExitCodesForBadInput) {
   if (!std::filesystem::exists(isdBinary())) GTEST_SKIP() << "isd binary not built at " << isdBinary();
-  const std::filesystem::path dir = std::filesystem::path(ISD_BINARY_DIR) / "tests_tmp" / "sh_cli";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = scratchDir();
   { std::ofstream(dir / "broken.json") << "{\"lmax\": 3"; }
   EXPECT_EQ(run("sh project --lmax 4 --out x.json"), 2);                       // missing --env
   EXPECT_EQ(run("sh project --env x.exr --lmax 4 --window hamming --out x.json"), 2);
@@ -122,8 +126,7 @@ TEST(ShCommands, ExitCodesForBadInput) {
 // and above L = 3 it is the share of bands 4..6 computed from the coefficients the map was made of.
 TEST(ShCommands, ResidualShareEndToEnd) {
   if (!std::filesystem::exists(isdBinary())) GTEST_SKIP() << "isd binary not built at " << isdBinary();
-  const std::filesystem::path dir = std::filesystem::path(ISD_BINARY_DIR) / "tests_tmp" / "sh_cli";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = scratchDir();
   sh::ShCoefficientsRGB c = randomCoefficients(6);
   c.window = sh::Window::kNone;
   c.rgb[0] = {60.0, 60.0, 60.0};
