@@ -154,6 +154,7 @@ int runResidualShare(const Words& words) {
     throw Error(ExitCode::kUsage, env_path + ": " + std::to_string(envmap.width) + "x" + std::to_string(envmap.height) +
                                       " holds bands up to " + std::to_string(spectrum_lmax) + ", not above every --degrees");
   const std::vector<double> energy = sh::luminanceBandEnergy(sh::projectEquirect(envmap, spectrum_lmax));
+  if (!(energy[0] > 0.0)) throw Error(ExitCode::kBadEnvmap, env_path + ": the envmap is black: it has no energy to share");
   nlohmann::json shares = nlohmann::json::array();
   for (double width : widths) {
     const std::vector<double> g = sh::isotropicGaussianAttenuation(width, spectrum_lmax);

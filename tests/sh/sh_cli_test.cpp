@@ -148,6 +148,8 @@ TEST(ShCommands, ResidualShareEndToEnd) {
   EXPECT_EQ(run("sh residual-share --env " + (dir / "share_map.exr").string() + " --degrees 2.5"), 2);
   EXPECT_EQ(run("sh residual-share --env " + (dir / "share_map.exr").string() + " --widths 0"), 2);
   EXPECT_EQ(run("sh residual-share --env " + (dir / "missing.exr").string()), 3);
+  io::writeExr(dir / "black.exr", ImageRGB(128, 64));
+  EXPECT_EQ(run("sh residual-share --env " + (dir / "black.exr").string() + " --degrees 5,10"), 5);
 }
 
 }  // namespace
