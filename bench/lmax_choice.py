@@ -40,8 +40,9 @@ def residual_shares(isd, envmaps):
             auto_l = int(re.search(r"--lmax auto: L = (\d+)", auto).group(1))
             at_auto = subprocess.run([isd, "sh", "residual-share", "--env", path, "--degrees", str(auto_l), "--widths",
                                       ",".join(map(str, WIDTHS))], check=True, capture_output=True, text=True).stdout
-            rows.append(dict(envmap=name, auto_lmax=auto_l, shares=json.loads(out)["shares"],
-                             auto_shares=json.loads(at_auto)["shares"]))
+            table = json.loads(out)
+            rows.append(dict(envmap=name, auto_lmax=auto_l, spectrum_lmax=table["spectrum_lmax"],
+                             shares=table["shares"], auto_shares=json.loads(at_auto)["shares"]))
     return rows
 
 
@@ -95,17 +96,19 @@ def lines(shares, sweep):
     out = ["## Which L for the hybrid (issue 7)", ""]
     if shares:
         out += ["The residual's share of each envmap's energy once a footprint has filtered it (`isd sh "
-                "residual-share`: the Rec. 709 luminance of the linear envmap projected to l = 120, a Gaussian "
-                "footprint of width sigma taken isotropic, Hann window; src/sh/residual_share.h). The last column "
-                "is at the L that `--lmax auto` picks for the envmap (its own rule: the tonemapped energy dropped).",
-                "", "| envmap | sigma (rad) | " + " | ".join(f"L = {d}" for d in DEGREES) + " | `--lmax auto` |",
-                "|---|---:|" + "---:|" * (len(DEGREES) + 1)]
+                "residual-share`: the Rec. 709 luminance of the linear envmap projected to the band in the second "
+                "column, 120 or the highest its size holds; a Gaussian footprint of width sigma taken isotropic; "
+                "Hann window; src/sh/residual_share.h). The last column is at the L that `--lmax auto` picks for "
+                "the envmap (its own rule: the tonemapped energy dropped).",
+                "", "| envmap | spectrum to l | sigma (rad) | " + " | ".join(f"L = {d}" for d in DEGREES)
+                + " | `--lmax auto` |", "|---|---:|---:|" + "---:|" * (len(DEGREES) + 1)]
         for row in shares:
             for sigma in WIDTHS:
                 cells = [next(s["share"] for s in row["shares"] if s["sigma"] == sigma and s["lmax"] == d)
                          for d in DEGREES]
                 auto = next(s["share"] for s in row["auto_shares"] if s["sigma"] == sigma)
-                out.append(f"| {row['envmap']} | {sigma:g} | " + " | ".join(f"{100 * c:.1f} %" for c in cells)
+                out.append(f"| {row['envmap']} | {row.get('spectrum_lmax', '')} | {sigma:g} | "
+                           + " | ".join(f"{100 * c:.1f} %" for c in cells)
                            + f" | {100 * auto:.1f} % (L = {row['auto_lmax']}) |")
         out.append("")
     if sweep:
