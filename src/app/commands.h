@@ -11,7 +11,7 @@ using Words = std::vector<std::string>;
 
 int runRender(const Words& words);   // cmd_render.cpp (needs Vulkan)
 int runView(const Words& words);     // src/view: the interactive window (needs Vulkan and GLFW)
-int runSh(const Words& words);       // src/sh_cli: `isd sh project|reconstruct`
+int runSh(const Words& words);       // src/sh_cli: `isd sh project|reconstruct|directions|residual-share`
 int runStress(const Words& words);   // src/sh_cli: `isd stress`
 int runMakeAssets(const Words& words);  // cmd_make_assets.cpp: write the default scene and envmap
 int runMetrics(const Words& words);     // cmd_metrics.cpp: image error against a reference

@@ -1,4 +1,4 @@
-// `isd sh project|reconstruct|directions`: the command-line face of the SH core.
+// `isd sh project|reconstruct|directions|residual-share`: the command-line face of the SH core.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -160,8 +160,9 @@ int runResidualShare(const Words& words) {
     const std::vector<double> g = sh::isotropicGaussianAttenuation(width, spectrum_lmax);
     // Bands above the spectrum are not counted: say so where the footprint still lets them through.
     if (g[spectrum_lmax] * g[spectrum_lmax] > 1e-4)
-      std::fprintf(stderr, "isd sh residual-share: warning: at sigma %g band %d still passes %.1e of its energy; "
-                   "raise --spectrum-lmax\n", width, spectrum_lmax, g[spectrum_lmax] * g[spectrum_lmax]);
+      std::fprintf(stderr, "isd sh residual-share: warning: the spectrum stops at l = %d, and at sigma %g that band "
+                   "still passes %.1e of its energy: the bands above it are not counted\n", spectrum_lmax, width,
+                   g[spectrum_lmax] * g[spectrum_lmax]);
     for (double degree : degrees)
       shares.push_back({{"sigma", width}, {"lmax", static_cast<int>(degree)},
                         {"share", sh::residualShare(energy, static_cast<int>(degree), window, g)}});
