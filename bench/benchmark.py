@@ -294,11 +294,7 @@ def main():
     if args.lmax_only:
         return rerun_part(lambda run: measure_lmax_choice(run["width"], run["height"]), needs_shared=True)
     if args.second_resolution_only:
-        if not os.path.exists(os.path.join(OUT, "results.json")):
-            print(f"needs {os.path.join(OUT, 'results.json')} (run the full benchmark first)")
-            return 1
-        measure_second_resolution(args.env_modes.split(","))
-        return report_from_last_run()
+        return rerun_part(lambda run: measure_second_resolution(args.env_modes.split(",")), needs_shared=False)
     width, height = (240, 180) if args.quick else tuple(int(v) for v in args.resolution.split("x"))
     if args.out_dir:
         OUT = DOCS = os.path.abspath(args.out_dir)
